@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(bmds VERSION 0.1.0 LANGUAGES CXX)
+
+# Binary Merging (Khansari-Zadeh & Billard, ICRA 2010): trainer, code generator, runtime.
+
+option(BMDS_BUILD_TESTS "Build the test suite" ON)
+option(BMDS_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(BMDS_WERROR "Treat warnings in our own code as errors" ON)
+set(BMDS_LASA_DIR "${CMAKE_SOURCE_DIR}/../shared/lasa" CACHE PATH
+    "LASA Handwriting Dataset folder (holding mat/); overridden by the BMDS_LASA_DIR env variable")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(BmdsWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(runtime)
+add_subdirectory(trainer)
+# add_subdirectory(apps)  # enabled with the train command
+
+if(BMDS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,11 @@
+#include "commands.hpp"
+
+namespace bmds::app {
+
+void add_train_command(CLI::App& app, Commands& commands);
+
+void register_commands(CLI::App& app, Commands& commands) {
+  add_train_command(app, commands);
+}
+
+}  // namespace bmds::app

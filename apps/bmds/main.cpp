@@ -1,0 +1,26 @@
+// `bmds`: the command-line tool. Each subcommand lives in its own file and registers here.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "bmds: Binary Merging (Khansari-Zadeh & Billard, ICRA 2010) - learn stable GMM dynamical "
+      "systems from demonstrations, generate malloc-free C++ for them, run them on a robot."};
+  app.require_subcommand(1);
+  bmds::app::Commands commands;
+  bmds::app::register_commands(app, commands);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    return commands.run();
+  } catch (const std::exception& e) {
+    std::cerr << "bmds: error: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,266 @@
+// Evaluation of a BM dynamical system: Eq. 10 of the paper with its region logic, and the
+// plain GMR blend of Eq. 7 for comparison. Header-only, C++17, no heap, no exceptions.
+//
+// The same templates run in the trainer (over its dynamic-size packed model) and in generated
+// headers (over constexpr arrays), so the trainer's stability checks certify this code.
+// Arithmetic is written as explicit loops in a fixed order rather than Eigen expressions: the
+// order of floating-point operations is then the same on every compiler and target, which is
+// what makes outputs bit-identical (together with -ffp-contract=off and portable_exp).
+//
+// Interpretation of Eq. 10 (docs/interpretation.md):
+//   j = argmax_k N(xi; mu_x^k, Sxx^k)                       (ties: the lowest k)
+//   xi in Omega^j if j = 1 or v^j . (xi - mu_x^j) <= 0, else xi in Omega^(j-1)
+//   D = { xi : p(xi) >= delta },  p = (1/K) sum_k N_k        (Eq. 4, one threshold)
+//   f(xi) = sum over the pair (k, k+1) of h (A xi + B), h renormalized over the pair, in Omega^k
+//         = A^K xi + B^K                                     in Omega^K
+//         = A^1 xi                                           outside D
+#pragma once
+
+#include <limits>
+
+#include "bmds/runtime/model_view.hpp"
+#include "bmds/runtime/portable_exp.hpp"
+
+namespace bmds {
+
+/// Outcome of an evaluation. Anything but kOk comes with a zero velocity.
+enum class Status : unsigned char {
+  kOk = 0,
+  kNonFiniteState = 1,    ///< the state had a NaN or an infinity
+  kTooManyGaussians = 2,  ///< the view's K exceeds its MaxK (a malformed view)
+};
+
+/// Velocity plus where it came from.
+template <typename Scalar, int Dim>
+struct Evaluation {
+  StateVector<Scalar, Dim> velocity;
+  int region = 0;          ///< k in 1..K when xi is in Omega^k; 0 outside D (fallback A^1 xi)
+  bool in_domain = false;  ///< xi in D
+  Status status = Status::kOk;
+};
+
+namespace detail {
+
+template <typename Scalar>
+inline bool is_finite(Scalar value) noexcept {
+  return (value - value) == Scalar(0);  // false for NaN and +-inf; needs IEEE semantics
+}
+
+/// The model's dimension, as a compile-time constant when the view has one.
+template <typename View>
+inline int dim_of(const View& model) noexcept {
+  return View::Dim == Eigen::Dynamic ? model.dim : View::Dim;
+}
+
+/// out = A^k x (+ B^k when with_bias). Real-time safe.
+template <typename View>
+inline void affine(const View& model, int k, const typename View::Scalar* x, bool with_bias,
+                   typename View::Scalar* out) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = dim_of(model);
+  const Scalar* a = model.A + k * d * d;
+  for (int i = 0; i < d; ++i) {
+    Scalar acc = with_bias ? model.B[k * d + i] : Scalar(0);
+    for (int j = 0; j < d; ++j) acc += a[i * d + j] * x[j];
+    out[i] = acc;
+  }
+}
+
+}  // namespace detail
+
+/// log N(x; mu_x^k, Sxx^k) for a target-centred x, through the stored inverse Cholesky factor:
+/// log_norm^k - |W^k (x - mu_x^k)|^2 / 2. Never NaN for finite x (overflow gives -inf).
+/// Real-time safe.
+template <typename View>
+inline typename View::Scalar log_density(const View& model, int k,
+                                         const typename View::Scalar* x) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  const Scalar* mu = model.mu_x + k * d;
+  const Scalar* w = model.inv_chol + k * d * d;
+  Scalar diff[max_dim_of(View::Dim)];
+  for (int i = 0; i < d; ++i) diff[i] = x[i] - mu[i];
+  Scalar quad = 0;
+  for (int i = 0; i < d; ++i) {
+    Scalar y = 0;
+    for (int j = 0; j <= i; ++j) y += w[i * d + j] * diff[j];
+    quad += y * y;
+  }
+  return model.log_norm[k] - Scalar(0.5) * quad;
+}
+
+/// Eq. 10 for a finite, target-centred state x, given log N_k(x) for every k (as log_density
+/// computes them). Split from evaluate() so that the trainer can cache the densities of the
+/// Gaussians a merge did not change; the arithmetic is the same. Real-time safe.
+template <typename View>
+inline Evaluation<typename View::Scalar, View::Dim> evaluate_with_log_densities(
+    const View& model, const typename View::Scalar* x,
+    const typename View::Scalar* log_n) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  const int num_k = model.num_gaussians;
+  Evaluation<Scalar, View::Dim> result;
+  result.velocity.resize(d);
+
+  int nearest = 0;
+  Scalar log_max = log_n[0];
+  for (int k = 1; k < num_k; ++k) {
+    if (log_n[k] > log_max) {
+      log_max = log_n[k];
+      nearest = k;
+    }
+  }
+
+  // Domain D: sum_k N_k >= delta K, i.e. sum_k exp(l_k - l_max) >= exp(log_delta_k - l_max).
+  // The sum lies in [1, K], so most states are decided without it.
+  bool in_domain = false;
+  if (log_max > -std::numeric_limits<Scalar>::infinity()) {
+    const Scalar excess = model.log_delta_k - log_max;
+    if (excess <= Scalar(0)) {
+      in_domain = true;
+    } else {
+      Scalar sum = 0;
+      for (int k = 0; k < num_k; ++k) sum += portable_exp(log_n[k] - log_max);
+      in_domain = sum >= portable_exp(excess);
+    }
+  }
+  result.in_domain = in_domain;
+
+  if (!in_domain) {  // outside D: the globally stable fallback A^1 xi
+    detail::affine(model, 0, x, false, result.velocity.data());
+    result.region = 0;
+    return result;
+  }
+
+  // Subregion: Omega^j unless xi is already past the hyperplane Phi^j (then Omega^(j-1)).
+  int region = nearest;
+  if (nearest > 0) {
+    const Scalar* mu = model.mu_x + nearest * d;
+    const Scalar* v = model.normal + nearest * d;
+    Scalar along = 0;
+    for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
+    if (along > Scalar(0)) region = nearest - 1;
+  }
+  result.region = region + 1;
+
+  if (region == num_k - 1) {  // Omega^K: the start Gaussian alone
+    detail::affine(model, region, x, true, result.velocity.data());
+    return result;
+  }
+
+  // Omega^k: blend of G^k and G^(k+1), weights renormalized over the pair (Eq. 7 on two).
+  const Scalar gap = log_n[region + 1] - log_n[region];
+  Scalar w_lo, w_hi;  // weights of G^k and G^(k+1)
+  if (gap > Scalar(0)) {
+    const Scalar e = portable_exp(-gap);
+    w_hi = Scalar(1) / (Scalar(1) + e);
+    w_lo = e * w_hi;
+  } else {
+    const Scalar e = portable_exp(gap);
+    w_lo = Scalar(1) / (Scalar(1) + e);
+    w_hi = e * w_lo;
+  }
+  Scalar f_lo[max_dim_of(View::Dim)];
+  Scalar f_hi[max_dim_of(View::Dim)];
+  detail::affine(model, region, x, true, f_lo);
+  detail::affine(model, region + 1, x, true, f_hi);
+  for (int i = 0; i < d; ++i) result.velocity[i] = w_lo * f_lo[i] + w_hi * f_hi[i];
+  return result;
+}
+
+/// Eq. 10 for a target-centred state, without the exact-target shortcut of evaluate(); the
+/// trainer uses it to check condition (a) on the blend itself. Real-time safe.
+template <typename View>
+inline Evaluation<typename View::Scalar, View::Dim> evaluate_centred(
+    const View& model, const typename View::Scalar* x) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  Evaluation<Scalar, View::Dim> result;
+  result.velocity.setZero(d);
+  if (model.num_gaussians < 1 || model.num_gaussians > View::MaxK) {
+    result.status = Status::kTooManyGaussians;
+    return result;
+  }
+  for (int i = 0; i < d; ++i) {
+    if (!detail::is_finite(x[i])) {
+      result.status = Status::kNonFiniteState;
+      return result;
+    }
+  }
+  Scalar log_n[View::MaxK];
+  for (int k = 0; k < model.num_gaussians; ++k) log_n[k] = log_density(model, k, x);
+  return evaluate_with_log_densities(model, x, log_n);
+}
+
+/// xi_dot = f(xi) of Eq. 10 for a state in the original coordinates. Exactly at the target the
+/// velocity is exactly 0 (G^1 makes the blend vanish there; rounding would leave ~1e-17).
+/// A NaN/Inf state gives Status::kNonFiniteState and a zero velocity. Real-time safe.
+template <typename View>
+inline Evaluation<typename View::Scalar, View::Dim> evaluate(
+    const View& model, const StateVector<typename View::Scalar, View::Dim>& xi) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  Scalar x[max_dim_of(View::Dim)];
+  bool at_target = true;
+  for (int i = 0; i < d; ++i) {
+    x[i] = xi[i] - model.target[i];
+    at_target = at_target && x[i] == Scalar(0);
+  }
+  if (at_target) {
+    Evaluation<Scalar, View::Dim> result;
+    result.velocity.setZero(d);
+    result.region = 1;
+    result.in_domain = true;
+    return result;
+  }
+  return evaluate_centred(model, x);
+}
+
+/// The plain GMR blend of Eq. 7 over all K Gaussians (no region logic, not globally stable):
+/// f = sum_k h^k(xi) (A^k xi + B^k). For comparison only. Real-time safe.
+template <typename View>
+inline Evaluation<typename View::Scalar, View::Dim> evaluate_gmr(
+    const View& model, const StateVector<typename View::Scalar, View::Dim>& xi) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  Evaluation<Scalar, View::Dim> result;
+  result.velocity.setZero(d);
+  if (model.num_gaussians < 1 || model.num_gaussians > View::MaxK) {
+    result.status = Status::kTooManyGaussians;
+    return result;
+  }
+  Scalar x[max_dim_of(View::Dim)];
+  for (int i = 0; i < d; ++i) {
+    x[i] = xi[i] - model.target[i];
+    if (!detail::is_finite(x[i])) {
+      result.status = Status::kNonFiniteState;
+      return result;
+    }
+  }
+  Scalar log_n[View::MaxK];
+  Scalar log_max = -std::numeric_limits<Scalar>::infinity();
+  for (int k = 0; k < model.num_gaussians; ++k) {
+    log_n[k] = log_density(model, k, x);
+    if (log_n[k] > log_max) log_max = log_n[k];
+  }
+  result.region = 0;
+  result.in_domain = true;
+  if (!(log_max > -std::numeric_limits<Scalar>::infinity())) {  // every density underflowed
+    detail::affine(model, 0, x, false, result.velocity.data());
+    return result;
+  }
+  Scalar sum = 0;
+  for (int k = 0; k < model.num_gaussians; ++k) {
+    log_n[k] = portable_exp(log_n[k] - log_max);  // reuse as unnormalized weights
+    sum += log_n[k];
+  }
+  Scalar f_k[max_dim_of(View::Dim)];
+  for (int k = 0; k < model.num_gaussians; ++k) {
+    detail::affine(model, k, x, true, f_k);
+    const Scalar h = log_n[k] / sum;
+    for (int i = 0; i < d; ++i) result.velocity[i] += h * f_k[i];
+  }
+  return result;
+}
+
+}  // namespace bmds

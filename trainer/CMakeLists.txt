@@ -1,0 +1,16 @@
+# Offline trainer: may allocate and throw. Everything here is linked into the `bmds` tool.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+add_library(bmds_trainer STATIC
+  src/atomic_write.cpp
+  src/model_file.cpp
+  src/packed_model.cpp
+)
+add_library(bmds::trainer ALIAS bmds_trainer)
+target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bmds_trainer
+  PUBLIC bmds::runtime Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE bmds::warnings PkgConfig::MATIO)
+target_compile_features(bmds_trainer PUBLIC cxx_std_17)

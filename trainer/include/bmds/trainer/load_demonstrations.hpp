@@ -1,0 +1,32 @@
+// Reading demonstrations from LASA .mat files and CSV files (format in README.md).
+// Every problem throws InputError naming the file, line and field; nothing is half-loaded.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bmds/trainer/demonstration.hpp"
+
+namespace bmds::trainer {
+
+struct LoadOptions {
+  std::optional<double> dt;        ///< sample period [s] for CSV files without a time column
+  double end_tolerance_rel = 0.05; ///< demos' end points may differ by this fraction of the
+                                   ///< bounding-box diagonal (the paper assumes one target)
+};
+
+/// A LASA-style MATLAB file: `demos`, a cell array of structs with `pos` (d x S), optional
+/// `vel` (d x S), `t` (1 x S) and/or `dt` (scalar; the file-level `dt` is the fallback).
+Demonstrations load_mat(const std::string& path);
+
+/// A CSV file: one demonstration, or several told apart by a `demo` column.
+Demonstrations load_csv(const std::string& path, const LoadOptions& options);
+
+/// Loads every path (by extension: .mat or .csv) and checks the set as a whole: same
+/// dimension everywhere, 1 <= d <= kMaxInputDim, at least 3 samples per demo, no NaN/Inf,
+/// strictly increasing time, end points that agree within the tolerance.
+Demonstrations load_demonstrations(const std::vector<std::string>& paths,
+                                   const LoadOptions& options);
+
+}  // namespace bmds::trainer

@@ -1,0 +1,45 @@
+// The versioned model file between trainer and code generator ("bmds-model", docs/model-format.md).
+// An explicit schema, not the trainer's internals: readers depend on these fields only.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace bmds::trainer {
+
+inline constexpr const char* kModelFormat = "bmds-model";
+inline constexpr int kModelFormatVersion = 1;
+
+/// One Gaussian G^k of the final mixture, in target-centred coordinates.
+struct GaussianRecord {
+  Eigen::VectorXd mu;     ///< 2d: mu_x then mu_v
+  Eigen::MatrixXd sigma;  ///< 2d x 2d: [Sxx Sxv; Svx Svv]
+  Eigen::MatrixXd A;      ///< d x d, A^k = Svx (Sxx)^-1 (Eq. 7)
+  Eigen::VectorXd B;      ///< d, B^k = mu_v - A^k mu_x (Eq. 7)
+  Eigen::VectorXd v;      ///< d, unit normal of the hyperplane Phi^k (points along the motion)
+  int first_sample = 0;   ///< aligned sample range it was fitted on (1 = target end), inclusive
+  int last_sample = 0;
+};
+
+struct ModelFile {
+  int version = kModelFormatVersion;
+  int dim = 0;
+  Eigen::VectorXd target;  ///< xi*, original coordinates
+  double alpha = 0.5;      ///< delta = alpha * min of p over the training points
+  double delta = 0.0;      ///< the domain threshold on p (Eq. 4): D = {p >= delta}
+  std::vector<GaussianRecord> gaussians;  ///< G^1 (target) ... G^K (start)
+  nlohmann::json parameters = nlohmann::json::object();  ///< training parameters
+  nlohmann::json report = nlohmann::json::object();      ///< training report
+  nlohmann::json input = nlohmann::json::object();       ///< input files and their sha256
+};
+
+/// Writes atomically (temp file + rename); numbers round-trip exactly.
+void write_model_file(const std::string& path, const ModelFile& model);
+
+/// Reads and validates the structure (format, version, shapes, finiteness); throws InputError
+/// naming the file and the JSON path of the offending field.
+ModelFile read_model_file(const std::string& path);
+
+}  // namespace bmds::trainer

@@ -1,0 +1,36 @@
+// A trained model packed into the runtime's flat layout (runtime/model_view.hpp), with the
+// numerics folded offline: inverse Cholesky factors of Sxx^k and log-normalizers.
+// Shared by the trainer (its checks evaluate this view) and the code generator (it prints it).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "bmds/runtime/model_view.hpp"
+#include "bmds/trainer/model_file.hpp"
+
+namespace bmds::trainer {
+
+/// Capacity of the trainer's view: the initial model has one Gaussian per aligned index.
+inline constexpr int kTrainerMaxK = 2048;
+using TrainerView = ModelView<double, Eigen::Dynamic, kTrainerMaxK>;
+
+struct PackedModel {
+  int dim = 0;
+  int num_gaussians = 0;
+  std::vector<double> target, mu_x, inv_chol, log_norm, A, B, normal;
+  double log_delta_k = 0.0;
+
+  /// A view over this storage; valid while *this lives and is not modified.
+  TrainerView view() const;
+};
+
+/// Packs Gaussians (G^1 first) with the domain threshold delta. Throws std::invalid_argument
+/// when a position covariance is not SPD or shapes disagree.
+PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<GaussianRecord>& gaussians,
+                       double delta);
+
+/// The log-density data of one Gaussian alone (used to update a packed model in place).
+void pack_gaussian(const GaussianRecord& gaussian, int index, PackedModel& packed);
+
+}  // namespace bmds::trainer

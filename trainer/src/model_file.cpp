@@ -1,0 +1,161 @@
+#include "bmds/trainer/model_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/trainer/input_error.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+using nlohmann::json;
+
+json vector_json(const Eigen::VectorXd& v) {
+  json out = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+  return out;
+}
+
+json matrix_json(const Eigen::MatrixXd& m) {
+  json out = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(row);
+  }
+  return out;
+}
+
+// Reads with a JSON-path-like field name for messages.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InputError(file_, 0, field, problem);
+  }
+
+  const json& member(const json& obj, const std::string& key, const std::string& path) const {
+    if (!obj.is_object() || !obj.contains(key)) fail(path + key, "missing");
+    return obj.at(key);
+  }
+
+  double number(const json& j, const std::string& field) const {
+    if (!j.is_number()) fail(field, "expected a number");
+    const double value = j.get<double>();
+    if (!std::isfinite(value)) fail(field, "not finite");
+    return value;
+  }
+
+  int integer(const json& j, const std::string& field) const {
+    if (!j.is_number_integer()) fail(field, "expected an integer");
+    return j.get<int>();
+  }
+
+  Eigen::VectorXd vector(const json& j, Eigen::Index size, const std::string& field) const {
+    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != size) {
+      fail(field, "expected an array of " + std::to_string(size) + " numbers");
+    }
+    Eigen::VectorXd out(size);
+    for (Eigen::Index i = 0; i < size; ++i) {
+      out[i] = number(j[static_cast<size_t>(i)], field + "[" + std::to_string(i) + "]");
+    }
+    return out;
+  }
+
+  Eigen::MatrixXd matrix(const json& j, Eigen::Index rows, Eigen::Index cols,
+                         const std::string& field) const {
+    if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows) {
+      fail(field, "expected " + std::to_string(rows) + " rows");
+    }
+    Eigen::MatrixXd out(rows, cols);
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      out.row(r) = vector(j[static_cast<size_t>(r)], cols, field + "[" + std::to_string(r) + "]")
+                       .transpose();
+    }
+    return out;
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+void write_model_file(const std::string& path, const ModelFile& model) {
+  json gaussians = json::array();
+  for (const GaussianRecord& g : model.gaussians) {
+    gaussians.push_back({{"mu", vector_json(g.mu)},
+                         {"sigma", matrix_json(g.sigma)},
+                         {"A", matrix_json(g.A)},
+                         {"B", vector_json(g.B)},
+                         {"v", vector_json(g.v)},
+                         {"samples", json::array({g.first_sample, g.last_sample})}});
+  }
+  const json doc = {{"format", kModelFormat},
+                    {"version", model.version},
+                    {"dim", model.dim},
+                    {"target", vector_json(model.target)},
+                    {"alpha", model.alpha},
+                    {"delta", model.delta},
+                    {"gaussians", gaussians},
+                    {"parameters", model.parameters},
+                    {"report", model.report},
+                    {"input", model.input}};
+  write_file_atomically(path, doc.dump(1) + "\n");
+}
+
+ModelFile read_model_file(const std::string& path) {
+  Reader rd(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the model file");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
+  }
+  const json& format = rd.member(doc, "format", "");
+  if (!format.is_string() || format.get<std::string>() != kModelFormat) {
+    rd.fail("format", std::string("expected \"") + kModelFormat + "\"");
+  }
+  ModelFile model;
+  model.version = rd.integer(rd.member(doc, "version", ""), "version");
+  if (model.version != kModelFormatVersion) {
+    rd.fail("version", "unsupported version " + std::to_string(model.version) + " (this build reads " +
+                           std::to_string(kModelFormatVersion) + ")");
+  }
+  model.dim = rd.integer(rd.member(doc, "dim", ""), "dim");
+  if (model.dim < 1 || model.dim > 12) rd.fail("dim", "must be between 1 and 12");
+  const int d = model.dim;
+  model.target = rd.vector(rd.member(doc, "target", ""), d, "target");
+  model.alpha = rd.number(rd.member(doc, "alpha", ""), "alpha");
+  model.delta = rd.number(rd.member(doc, "delta", ""), "delta");
+  if (!(model.delta > 0.0)) rd.fail("delta", "must be positive");
+  const json& gaussians = rd.member(doc, "gaussians", "");
+  if (!gaussians.is_array() || gaussians.empty()) rd.fail("gaussians", "expected a non-empty array");
+  for (size_t k = 0; k < gaussians.size(); ++k) {
+    const std::string at = "gaussians[" + std::to_string(k) + "].";
+    const json& g = gaussians[k];
+    GaussianRecord rec;
+    rec.mu = rd.vector(rd.member(g, "mu", at), 2 * d, at + "mu");
+    rec.sigma = rd.matrix(rd.member(g, "sigma", at), 2 * d, 2 * d, at + "sigma");
+    rec.A = rd.matrix(rd.member(g, "A", at), d, d, at + "A");
+    rec.B = rd.vector(rd.member(g, "B", at), d, at + "B");
+    rec.v = rd.vector(rd.member(g, "v", at), d, at + "v");
+    if (g.contains("samples")) {
+      const Eigen::VectorXd s = rd.vector(g.at("samples"), 2, at + "samples");
+      rec.first_sample = static_cast<int>(s[0]);
+      rec.last_sample = static_cast<int>(s[1]);
+    }
+    model.gaussians.push_back(std::move(rec));
+  }
+  if (doc.contains("parameters")) model.parameters = doc.at("parameters");
+  if (doc.contains("report")) model.report = doc.at("report");
+  if (doc.contains("input")) model.input = doc.at("input");
+  return model;
+}
+
+}  // namespace bmds::trainer

@@ -1,0 +1,71 @@
+#include "bmds/trainer/packed_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace bmds::trainer {
+
+TrainerView PackedModel::view() const {
+  return TrainerView{dim,         num_gaussians,   target.data(), mu_x.data(),
+                     inv_chol.data(), log_norm.data(), A.data(),      B.data(),
+                     normal.data(), log_delta_k};
+}
+
+void pack_gaussian(const GaussianRecord& g, int k, PackedModel& p) {
+  const int d = p.dim;
+  if (g.mu.size() != 2 * d || g.sigma.rows() != 2 * d || g.sigma.cols() != 2 * d ||
+      g.A.rows() != d || g.A.cols() != d || g.B.size() != d || g.v.size() != d) {
+    throw std::invalid_argument("Gaussian " + std::to_string(k + 1) + ": inconsistent shapes");
+  }
+  const Eigen::MatrixXd sxx = g.sigma.topLeftCorner(d, d);
+  Eigen::LLT<Eigen::MatrixXd> llt(sxx);
+  if (llt.info() != Eigen::Success) {
+    throw std::invalid_argument("Gaussian " + std::to_string(k + 1) +
+                                ": position covariance Sxx is not positive definite");
+  }
+  const Eigen::MatrixXd lower = llt.matrixL();
+  const Eigen::MatrixXd inv =
+      lower.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(d, d));
+  double log_det_l = 0.0;
+  for (int i = 0; i < d; ++i) log_det_l += std::log(lower(i, i));
+  p.log_norm[k] = -0.5 * d * std::log(2.0 * M_PI) - log_det_l;
+  for (int i = 0; i < d; ++i) {
+    p.mu_x[k * d + i] = g.mu[i];
+    p.B[k * d + i] = g.B[i];
+    p.normal[k * d + i] = g.v[i];
+    for (int j = 0; j < d; ++j) {
+      p.inv_chol[(k * d + i) * d + j] = j <= i ? inv(i, j) : 0.0;
+      p.A[(k * d + i) * d + j] = g.A(i, j);
+    }
+  }
+}
+
+PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<GaussianRecord>& gaussians,
+                       double delta) {
+  const int d = static_cast<int>(target.size());
+  const int num_k = static_cast<int>(gaussians.size());
+  if (num_k < 1 || num_k > kTrainerMaxK) {
+    throw std::invalid_argument("a model needs 1 to " + std::to_string(kTrainerMaxK) +
+                                " Gaussians, got " + std::to_string(num_k));
+  }
+  if (!(delta > 0.0) || !std::isfinite(delta)) {
+    throw std::invalid_argument("the domain threshold delta must be positive and finite");
+  }
+  PackedModel p;
+  p.dim = d;
+  p.num_gaussians = num_k;
+  p.target.assign(target.data(), target.data() + d);
+  p.mu_x.resize(static_cast<size_t>(num_k * d));
+  p.inv_chol.resize(static_cast<size_t>(num_k * d * d));
+  p.log_norm.resize(static_cast<size_t>(num_k));
+  p.A.resize(static_cast<size_t>(num_k * d * d));
+  p.B.resize(static_cast<size_t>(num_k * d));
+  p.normal.resize(static_cast<size_t>(num_k * d));
+  for (int k = 0; k < num_k; ++k) pack_gaussian(gaussians[static_cast<size_t>(k)], k, p);
+  p.log_delta_k = std::log(delta) + std::log(static_cast<double>(num_k));
+  return p;
+}
+
+}  // namespace bmds::trainer
