@@ -20,7 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(runtime)
 add_subdirectory(trainer)
-# add_subdirectory(apps)  # enabled with the train command
+add_subdirectory(apps)
 
 if(BMDS_BUILD_TESTS)
   enable_testing()

@@ -3,7 +3,7 @@ add_library(bmds_warnings INTERFACE)
 add_library(bmds::warnings ALIAS bmds_warnings)
 target_compile_options(bmds_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
-  -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+  -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
   -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
 if(BMDS_WERROR)
   target_compile_options(bmds_warnings INTERFACE -Werror)

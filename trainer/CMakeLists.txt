@@ -4,9 +4,19 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_library(bmds_trainer STATIC
+  src/accuracy.cpp
   src/atomic_write.cpp
+  src/check_set.cpp
+  src/convergence.cpp
+  src/density_table.cpp
+  src/gaussian_fit.cpp
+  src/mixture.cpp
   src/model_file.cpp
   src/packed_model.cpp
+  src/preprocess.cpp
+  src/sha256.cpp
+  src/stability.cpp
+  src/train.cpp
 )
 add_library(bmds::trainer ALIAS bmds_trainer)
 target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,8 @@
 find_package(CLI11 REQUIRED)
 
 add_executable(bmds
+  commands.cpp
   main.cpp
+  train_command.cpp
 )
 target_link_libraries(bmds PRIVATE bmds::trainer CLI11::CLI11 bmds::warnings)

@@ -89,66 +89,74 @@ inline typename View::Scalar log_density(const View& model, int k,
   return model.log_norm[k] - Scalar(0.5) * quad;
 }
 
-/// Eq. 10 for a finite, target-centred state x, given log N_k(x) for every k (as log_density
-/// computes them). Split from evaluate() so that the trainer can cache the densities of the
-/// Gaussians a merge did not change; the arithmetic is the same. Real-time safe.
+/// Index (0-based) of the Gaussian nearest to x in density, argmax_k log N_k (ties: lowest k).
+/// Real-time safe.
+template <typename Scalar>
+inline int nearest_gaussian(const Scalar* log_n, int num_k) noexcept {
+  int nearest = 0;
+  for (int k = 1; k < num_k; ++k) {
+    if (log_n[k] > log_n[nearest]) nearest = k;
+  }
+  return nearest;
+}
+
+/// Terms of a log-sum-exp this far below the maximum are skipped: each adds less than
+/// exp(-40) ~ 4e-18 (float: exp(-20) ~ 2e-9) to a sum >= 1, i.e. rounding noise. The rule is
+/// part of how D is evaluated, and the same code runs in the trainer and on every target.
+template <typename Scalar>
+inline constexpr Scalar kNegligibleLogTerm = sizeof(Scalar) == 4 ? Scalar(-20) : Scalar(-40);
+
+/// Whether x is in D = {p >= delta} (Eq. 4 and 10), given every log N_k(x):
+/// sum_k exp(l_k - l_max) >= exp(log_delta_k - l_max). The sum lies in [1, K], so most states
+/// are decided without it; negligible terms are skipped and the partial sums only grow, so it
+/// stops as soon as it passes. Real-time safe.
 template <typename View>
-inline Evaluation<typename View::Scalar, View::Dim> evaluate_with_log_densities(
-    const View& model, const typename View::Scalar* x,
-    const typename View::Scalar* log_n) noexcept {
+inline bool in_domain(const View& model, const typename View::Scalar* log_n,
+                      int nearest) noexcept {
+  using Scalar = typename View::Scalar;
+  const Scalar log_max = log_n[nearest];
+  if (!(log_max > -std::numeric_limits<Scalar>::infinity())) return false;  // all underflowed
+  const Scalar excess = model.log_delta_k - log_max;
+  if (excess <= Scalar(0)) return true;
+  const Scalar needed = portable_exp(excess);
+  Scalar sum = 0;
+  for (int k = 0; k < model.num_gaussians; ++k) {
+    const Scalar gap = log_n[k] - log_max;
+    if (gap < kNegligibleLogTerm<Scalar>) continue;
+    sum += portable_exp(gap);
+    if (sum >= needed) return true;
+  }
+  return false;
+}
+
+/// The subregion (0-based: Omega^(k+1) for return value k) that contains x, given its nearest
+/// Gaussian j: Omega^j unless x is already past the hyperplane Phi^j, v^j.(x - mu_x^j) > 0,
+/// in which case Omega^(j-1). Meaningful inside D only. Real-time safe.
+template <typename View>
+inline int subregion(const View& model, const typename View::Scalar* x, int nearest) noexcept {
+  using Scalar = typename View::Scalar;
+  if (nearest == 0) return 0;
+  const int d = detail::dim_of(model);
+  const Scalar* mu = model.mu_x + nearest * d;
+  const Scalar* v = model.normal + nearest * d;
+  Scalar along = 0;
+  for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
+  return along > Scalar(0) ? nearest - 1 : nearest;
+}
+
+/// The dynamics that drive subregion `region` (0-based) at x, written to out[d]:
+/// Omega^K: A^K x + B^K; Omega^k: the pair G^k, G^(k+1) blended by their weights renormalized
+/// over the pair (Eq. 7 on two Gaussians). Real-time safe.
+template <typename View>
+inline void region_velocity(const View& model, int region, const typename View::Scalar* x,
+                            const typename View::Scalar* log_n,
+                            typename View::Scalar* out) noexcept {
   using Scalar = typename View::Scalar;
   const int d = detail::dim_of(model);
-  const int num_k = model.num_gaussians;
-  Evaluation<Scalar, View::Dim> result;
-  result.velocity.resize(d);
-
-  int nearest = 0;
-  Scalar log_max = log_n[0];
-  for (int k = 1; k < num_k; ++k) {
-    if (log_n[k] > log_max) {
-      log_max = log_n[k];
-      nearest = k;
-    }
+  if (region == model.num_gaussians - 1) {
+    detail::affine(model, region, x, true, out);
+    return;
   }
-
-  // Domain D: sum_k N_k >= delta K, i.e. sum_k exp(l_k - l_max) >= exp(log_delta_k - l_max).
-  // The sum lies in [1, K], so most states are decided without it.
-  bool in_domain = false;
-  if (log_max > -std::numeric_limits<Scalar>::infinity()) {
-    const Scalar excess = model.log_delta_k - log_max;
-    if (excess <= Scalar(0)) {
-      in_domain = true;
-    } else {
-      Scalar sum = 0;
-      for (int k = 0; k < num_k; ++k) sum += portable_exp(log_n[k] - log_max);
-      in_domain = sum >= portable_exp(excess);
-    }
-  }
-  result.in_domain = in_domain;
-
-  if (!in_domain) {  // outside D: the globally stable fallback A^1 xi
-    detail::affine(model, 0, x, false, result.velocity.data());
-    result.region = 0;
-    return result;
-  }
-
-  // Subregion: Omega^j unless xi is already past the hyperplane Phi^j (then Omega^(j-1)).
-  int region = nearest;
-  if (nearest > 0) {
-    const Scalar* mu = model.mu_x + nearest * d;
-    const Scalar* v = model.normal + nearest * d;
-    Scalar along = 0;
-    for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
-    if (along > Scalar(0)) region = nearest - 1;
-  }
-  result.region = region + 1;
-
-  if (region == num_k - 1) {  // Omega^K: the start Gaussian alone
-    detail::affine(model, region, x, true, result.velocity.data());
-    return result;
-  }
-
-  // Omega^k: blend of G^k and G^(k+1), weights renormalized over the pair (Eq. 7 on two).
   const Scalar gap = log_n[region + 1] - log_n[region];
   Scalar w_lo, w_hi;  // weights of G^k and G^(k+1)
   if (gap > Scalar(0)) {
@@ -164,7 +172,28 @@ inline Evaluation<typename View::Scalar, View::Dim> evaluate_with_log_densities(
   Scalar f_hi[max_dim_of(View::Dim)];
   detail::affine(model, region, x, true, f_lo);
   detail::affine(model, region + 1, x, true, f_hi);
-  for (int i = 0; i < d; ++i) result.velocity[i] = w_lo * f_lo[i] + w_hi * f_hi[i];
+  for (int i = 0; i < d; ++i) out[i] = w_lo * f_lo[i] + w_hi * f_hi[i];
+}
+
+/// Eq. 10 for a finite, target-centred state x, given log N_k(x) for every k (as log_density
+/// computes them). Split from evaluate() so that the trainer can cache the densities of the
+/// Gaussians a merge did not change; the arithmetic is the same. Real-time safe.
+template <typename View>
+inline Evaluation<typename View::Scalar, View::Dim> evaluate_with_log_densities(
+    const View& model, const typename View::Scalar* x,
+    const typename View::Scalar* log_n) noexcept {
+  Evaluation<typename View::Scalar, View::Dim> result;
+  result.velocity.resize(detail::dim_of(model));
+  const int nearest = nearest_gaussian(log_n, model.num_gaussians);
+  result.in_domain = in_domain(model, log_n, nearest);
+  if (!result.in_domain) {  // outside D: the globally stable fallback A^1 xi
+    detail::affine(model, 0, x, false, result.velocity.data());
+    result.region = 0;
+    return result;
+  }
+  const int region = subregion(model, x, nearest);
+  result.region = region + 1;
+  region_velocity(model, region, x, log_n, result.velocity.data());
   return result;
 }
 

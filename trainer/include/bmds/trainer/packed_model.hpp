@@ -14,6 +14,8 @@ namespace bmds::trainer {
 /// Capacity of the trainer's view: the initial model has one Gaussian per aligned index.
 inline constexpr int kTrainerMaxK = 2048;
 using TrainerView = ModelView<double, Eigen::Dynamic, kTrainerMaxK>;
+/// A state of at most kMaxDim entries that never touches the heap (hot loops of the checks).
+using TrainerVector = StateVector<double, Eigen::Dynamic>;
 
 struct PackedModel {
   int dim = 0;

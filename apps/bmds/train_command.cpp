@@ -1,0 +1,125 @@
+// `bmds train INPUT... -o model.json`: Algorithm 1 on demonstrations from .mat/.csv files.
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <iterator>
+
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
+#include "bmds/trainer/model_file.hpp"
+#include "bmds/trainer/sha256.hpp"
+#include "bmds/trainer/train.hpp"
+#include "commands.hpp"
+
+namespace bmds::app {
+namespace {
+
+struct TrainOptions {
+  std::vector<std::string> inputs;
+  std::string output;
+  trainer::TrainParameters params;
+  trainer::LoadOptions load;
+  double dt = 0.0;
+  double e_max = 0.0;
+  bool quiet = false;
+};
+
+std::string file_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+nlohmann::json describe_input(const std::vector<std::string>& paths) {
+  trainer::Sha256 hash;
+  nlohmann::json files = nlohmann::json::array();
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    hash.update(bytes);
+    files.push_back(file_name(path));
+  }
+  return {{"files", files}, {"sha256", hash.hex_digest()}};
+}
+
+void print_summary(const trainer::TrainingResult& result, const std::string& output) {
+  const nlohmann::json& r = result.model.report;
+  const nlohmann::json& v = r["validation"];
+  const nlohmann::json& c = r["convergence"];
+  std::cout << std::setprecision(4) << "bmds train: wrote " << output << "\n"
+            << "  K = " << r["K"] << " Gaussians (initial " << r["K_initial"] << ")\n"
+            << "  e_bar = " << r["e_bar"].get<double>() << " (mean of square roots; literal form "
+            << r["e_bar_literal"].get<double>() << "), e_max = " << r["e_max"].get<double>()
+            << ", initial " << r["e_bar_initial"].get<double>() << "\n"
+            << "  merges: " << r["merges_accepted"] << " accepted of " << r["merge_attempts"]
+            << " attempts; rejected by accuracy " << r["rejections"]["accuracy"] << ", (b) "
+            << r["rejections"]["b"] << ", (c) " << r["rejections"]["c"] << ", (d2) "
+            << r["rejections"]["d2"] << "\n"
+            << "  validation on " << v["points"] << " fresh points: (a) "
+            << (v["a"].get<bool>() ? "holds" : "FAILS") << ", (b) " << v["b"]["failed"]
+            << " failed of " << v["b"]["checked"] << ", (c) " << v["c"]["failed"] << " failed of "
+            << v["c"]["checked"] << ", (d2) " << v["d2"]["failed"] << " failed of "
+            << v["edge_points"] << " edge points, (e) " << (v["e"].get<bool>() ? "holds" : "FAILS")
+            << "\n"
+            << "  convergence: " << c["converged"] << "/" << c["starts"]
+            << " starts reach the target (slowest " << c["slowest_s"].get<double>()
+            << " s), D in/out switches " << c["domain_switches"] << "\n"
+            << "  max|eig(A^1)| = " << r["a1_spectral_radius"].get<double>()
+            << " (Euler step must stay below 2/that)\n"
+            << "  wall time " << result.seconds << " s\n";
+  for (const std::string& w : result.warnings) std::cerr << "bmds train: warning: " << w << "\n";
+}
+
+}  // namespace
+
+void add_train_command(CLI::App& app, Commands& commands) {
+  auto opt = std::make_shared<TrainOptions>();
+  trainer::TrainParameters& p = opt->params;
+  CLI::App* cmd = app.add_subcommand(
+      "train", "Learn a stable DS from demonstrations (.mat LASA files or .csv) with Binary Merging");
+  cmd->add_option("inputs", opt->inputs, "Demonstration files (.mat or .csv)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", opt->output, "Model file to write (JSON, bmds-model v1)")->required();
+  cmd->add_option("--samples,-T", p.num_samples, "T: aligned samples per demonstration")->capture_default_str();
+  cmd->add_option("--restarts,-R", p.restarts, "Random merge orders tried; the fewest Gaussians win")->capture_default_str();
+  cmd->add_option("--seed", p.seed, "Seed of the merge order and the check set")->capture_default_str();
+  cmd->add_option("--e-max", opt->e_max, "Absolute accuracy bound (default max(0.2, 1.15 x initial e_bar))");
+  cmd->add_flag("--literal-error", p.literal_error_gate, "Gate on the literal Eq. 3 form (sqrt of the mean)");
+  cmd->add_option("--alpha", p.alpha, "Domain D: delta = alpha x min p over training points")->capture_default_str();
+  cmd->add_option("--rho-x", p.rho_x, "Sxx regularization (x L) when N > d")->capture_default_str();
+  cmd->add_option("--rho-x-few", p.rho_x_few, "Sxx regularization (x L) when N <= d")->capture_default_str();
+  cmd->add_option("--rho-v", p.rho_v, "Svv regularization (x v_max)")->capture_default_str();
+  cmd->add_option("--r", p.r, "Weight of the direction term of Eq. 3")->capture_default_str();
+  cmd->add_option("--q", p.q, "Weight of the magnitude term of Eq. 3")->capture_default_str();
+  cmd->add_option("--eps", p.eps, "eps of Eq. 3")->capture_default_str();
+  cmd->add_option("--start-speed", p.start_speed_fraction, "Drop leading samples slower than this x peak speed")->capture_default_str();
+  cmd->add_option("--grid", p.grid_per_side, "Check mesh per side (d <= 2)")->capture_default_str();
+  cmd->add_option("--check-points", p.check_points, "Check set size (d > 2)")->capture_default_str();
+  cmd->add_option("--validation-points", p.validation_points, "Fresh points for the final validation")->capture_default_str();
+  cmd->add_option("--dt", opt->dt, "Sample period [s] for CSV files without a t column");
+  cmd->add_option("--end-tolerance", opt->load.end_tolerance_rel, "Demo end points may differ by this x box diagonal")->capture_default_str();
+  cmd->add_flag("-q,--quiet", opt->quiet, "No progress lines on stderr");
+  cmd->callback([opt, &commands] {
+    commands.run = [opt]() -> int {
+      if (opt->dt > 0.0) opt->load.dt = opt->dt;
+      if (opt->e_max > 0.0) opt->params.e_max = opt->e_max;
+      try {
+        const trainer::Demonstrations demos = trainer::load_demonstrations(opt->inputs, opt->load);
+        const trainer::ProgressFn progress = [opt](const std::string& line) {
+          if (!opt->quiet) std::cerr << "bmds train: " << line << "\n";
+        };
+        trainer::TrainingResult result = trainer::train(demos, opt->params, progress);
+        result.model.input = describe_input(opt->inputs);
+        trainer::write_model_file(opt->output, result.model);
+        print_summary(result, opt->output);
+        return 0;
+      } catch (const trainer::InputError& e) {
+        std::cerr << "bmds train: error: " << e.what() << "\n";
+        return 2;
+      } catch (const trainer::TrainingError& e) {
+        std::cerr << "bmds train: training failed: " << e.what() << "\n";
+        return 1;
+      }
+    };
+  });
+}
+
+}  // namespace bmds::app

@@ -1,0 +1,35 @@
+// Trajectories of the learned DS (Eq. 10 through the runtime evaluator), integrated with
+// explicit Euler: condition (d1) and the final convergence check.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "bmds/trainer/mixture.hpp"
+
+namespace bmds::trainer {
+
+struct ConvergenceResult {
+  int starts = 0;
+  int converged = 0;
+  double slowest_s = 0.0;               ///< longest time to reach the ball among converged starts
+  long domain_switches = 0;             ///< in/out of D switches along all trajectories (chattering)
+  std::vector<Eigen::VectorXd> failed;  ///< starts that did not converge (target-centred)
+  bool all() const { return converged == starts; }
+};
+
+struct IntegrationSettings {
+  double dt_s = 0.0;        ///< Euler step
+  double max_time_s = 0.0;  ///< give up after this
+  double radius = 0.0;      ///< success: |xi - target| < radius
+};
+
+/// A step size that keeps Euler stable on the fallback A^1 xi (every eigenvalue lambda needs
+/// dt < 2 |Re lambda| / |lambda|^2; half of that is taken), capped at the demos' sample period.
+double stable_step(const Mixture& model, double demo_dt_s);
+
+/// Integrates from every start (target-centred). Stops a trajectory when it reaches the ball.
+ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,
+                           const IntegrationSettings& settings);
+
+}  // namespace bmds::trainer

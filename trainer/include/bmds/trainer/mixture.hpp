@@ -1,0 +1,27 @@
+// A candidate model during training: its Gaussians, packed for the runtime evaluator, with
+// the domain threshold of Eq. 10 (delta = alpha * min of p over the training points).
+#pragma once
+
+#include <vector>
+
+#include "bmds/trainer/density_table.hpp"
+#include "bmds/trainer/model_file.hpp"
+#include "bmds/trainer/packed_model.hpp"
+
+namespace bmds::trainer {
+
+struct Mixture {
+  std::vector<GaussianRecord> gaussians;  ///< G^1 ... G^K, with G^1's bias already set
+  PackedModel packed;
+  double delta = 0.0;
+  TrainerView view() const { return packed.view(); }
+  int size() const { return static_cast<int>(gaussians.size()); }
+};
+
+/// Packs the Gaussians and sets delta from the training points (the aligned samples).
+Mixture assemble(std::vector<GaussianRecord> gaussians, double alpha, DensityTable& training);
+
+/// log p(x) of Eq. 4 (equal weights) from the log densities of every Gaussian.
+double log_mixture_density(const double* log_n, int num_k);
+
+}  // namespace bmds::trainer

@@ -1,0 +1,273 @@
+#include "bmds/trainer/stability.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/random.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+constexpr double kTolerance = 1e-9;  // relative band around 0 that counts as "on the boundary"
+
+// Classifies value > 0 (required) against its scale; returns value / scale.
+double tally(ConditionCount& count, double value, double scale) {
+  ++count.checked;
+  const double relative = scale > 0.0 ? value / scale : -1.0;
+  if (value > kTolerance * scale) return relative;
+  if (value >= -kTolerance * scale && scale > 0.0) {
+    ++count.boundary;
+  } else {
+    ++count.failed;
+  }
+  return relative;
+}
+
+using Vec = TrainerVector;
+
+// y = W^k v (W lower triangular, row-major), for v = x - mu_x^k or v = f.
+void apply_inv_chol(const TrainerView& view, int k, const double* v, double* y) {
+  const int d = view.dim;
+  const double* w = view.inv_chol + k * d * d;
+  for (int i = 0; i < d; ++i) {
+    double acc = 0.0;
+    for (int j = 0; j <= i; ++j) acc += w[i * d + j] * v[j];
+    y[i] = acc;
+  }
+}
+
+// (x - mu_x^k)^T (Sxx^k)^-1 f = (W^k (x - mu)) . (W^k f); *scale gets |W(x - mu)| |W f|.
+double mahalanobis_rate(const TrainerView& view, int k, const double* x, const double* f,
+                        double* scale) {
+  const int d = view.dim;
+  double diff[kMaxDim], y[kMaxDim], z[kMaxDim];
+  for (int i = 0; i < d; ++i) diff[i] = x[i] - view.mu_x[k * d + i];
+  apply_inv_chol(view, k, diff, y);
+  apply_inv_chol(view, k, f, z);
+  double dot = 0.0, yy = 0.0, zz = 0.0;
+  for (int i = 0; i < d; ++i) {
+    dot += y[i] * z[i];
+    yy += y[i] * y[i];
+    zz += z[i] * z[i];
+  }
+  *scale = std::sqrt(yy * zz);
+  return dot;
+}
+
+// log N_k for every k at x, and the gradient of log p: sum_k h_k (-(Sxx^k)^-1 (x - mu_x^k)).
+double log_p_and_gradient(const TrainerView& view, const Vec& x, double* log_n, Vec& gradient) {
+  const int d = view.dim;
+  const int num_k = view.num_gaussians;
+  for (int k = 0; k < num_k; ++k) log_n[k] = log_density(view, k, x.data());
+  const double top = *std::max_element(log_n, log_n + num_k);
+  double sum = 0.0;
+  gradient.setZero(d);
+  double diff[kMaxDim], y[kMaxDim];
+  for (int k = 0; k < num_k; ++k) {
+    const double h = std::exp(log_n[k] - top);
+    sum += h;
+    if (h < 1e-300) continue;
+    for (int i = 0; i < d; ++i) diff[i] = x[i] - view.mu_x[k * d + i];
+    apply_inv_chol(view, k, diff, y);
+    const double* w = view.inv_chol + k * d * d;
+    for (int j = 0; j < d; ++j) {  // W^T y
+      double acc = 0.0;
+      for (int i = j; i < d; ++i) acc += w[i * d + j] * y[i];
+      gradient[j] -= h * acc;
+    }
+  }
+  gradient /= sum;
+  return top + std::log(sum) - std::log(static_cast<double>(num_k));
+}
+
+}  // namespace
+
+TrainerVector motion_direction(const Mixture& model, int region, const TrainerVector& x) {
+  const int d = model.packed.dim;
+  if (region == 0) return -x;
+  if (region == model.size() - 1) return Eigen::Map<const Eigen::VectorXd>(model.packed.normal.data() + region * d, d);
+  const Eigen::Map<const Eigen::VectorXd> lo(model.packed.mu_x.data() + region * d, d);
+  const Eigen::Map<const Eigen::VectorXd> hi(model.packed.mu_x.data() + (region + 1) * d, d);
+  return lo - hi;
+}
+
+StabilityChecker::StabilityChecker(CheckSet set, const TrainParameters& params, double diag,
+                                   double v_max)
+    : set_(std::move(set)), table_(set_.points), params_(params), diag_(diag), v_max_(v_max) {}
+
+StabilityResult StabilityChecker::check_core(const Mixture& model, const std::vector<int>& planes,
+                                             bool stop_at_failure, long b_budget) {
+  StabilityResult result;
+  const TrainerView view = model.view();
+  const int d = view.dim;
+  const int num_k = model.size();
+  std::vector<double> log_n(static_cast<size_t>(num_k));
+
+  // (e) the symmetric part of A^1 is negative definite.
+  const Eigen::MatrixXd& a1 = model.gaussians.front().A;
+  result.a1_max_sym_eig =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (a1 + a1.transpose())).eigenvalues().maxCoeff();
+  result.e_holds = result.a1_max_sym_eig < 0.0;
+  if (!result.e_holds) {
+    result.first_failure = "(e): sym(A^1) has eigenvalue " + std::to_string(result.a1_max_sym_eig);
+    if (stop_at_failure) return result;
+  }
+
+  // (a) f(0) = 0: the target lies in Omega^1 and in D, and the pair's blend vanishes there.
+  {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d);
+    const auto ev = evaluate_centred(view, zero.data());
+    result.a_residual = ev.velocity.norm();
+    result.a_holds = ev.status == Status::kOk && ev.in_domain && ev.region == 1 &&
+                     result.a_residual <= 1e-12 * v_max_;
+    if (!result.a_holds && result.first_failure.empty()) {
+      std::ostringstream os;
+      os << "(a): at the target region " << ev.region << (ev.in_domain ? " in D" : " outside D")
+         << ", |f(0)| = " << result.a_residual;
+      result.first_failure = os.str();
+      if (stop_at_failure) return result;
+    }
+  }
+
+  // (b) on the check points inside D.
+  const auto columns = table_.columns(model.gaussians, model.packed);
+  const double tiny = 1e-12 * diag_;
+  for (Eigen::Index p = 0; p < table_.size(); ++p) {
+    gather(columns, p, log_n.data());
+    const Vec x = table_.points().col(p);
+    const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
+    if (!ev.in_domain) continue;
+    const Vec& f = ev.velocity;
+    const int region = ev.region - 1;
+    const long failed_before = result.b.failed;
+    double relative = 0.0;
+    if (region == 0) {
+      if (x.norm() <= tiny) continue;
+      relative = tally(result.b, -x.dot(f), x.norm() * f.norm());  // Omega^1: xi^T f < 0
+    } else if (region == num_k - 1) {
+      const Eigen::Map<const Eigen::VectorXd> v_k(model.packed.normal.data() + region * d, d);
+      relative = tally(result.b, v_k.dot(f), f.norm());  // Omega^K: v^K . f > 0
+    } else {
+      double s_next = 0.0, s_here = 0.0;
+      const double next = mahalanobis_rate(view, region + 1, x.data(), f.data(), &s_next);
+      const double here = mahalanobis_rate(view, region, x.data(), f.data(), &s_here);
+      relative = tally(result.b, next - here, s_next + s_here);
+    }
+    if (result.b.failed > failed_before) {
+      result.b_worst = std::min(result.b_worst, relative);
+      if (result.first_failure.empty()) {
+        std::ostringstream os;
+        os << "(b): in Omega^" << ev.region << " at xi = (" << x.transpose() << "), f = ("
+           << f.transpose() << ")";
+        result.first_failure = os.str();
+      }
+      if (stop_at_failure && result.b.failed > b_budget) return result;
+    }
+  }
+
+  // (c) on the hyperplanes: points drawn from N(mu_x^k, Sxx^k), projected onto Phi^k; seeded by
+  // the Gaussian's sample range so that an unchanged Gaussian is checked on the same points.
+  std::vector<int> ks = planes;
+  if (ks.empty()) {
+    ks.resize(static_cast<size_t>(num_k - 1));
+    std::iota(ks.begin(), ks.end(), 1);
+  }
+  for (int k : ks) {
+    if (k < 1 || k >= num_k) continue;
+    const GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
+    const Eigen::MatrixXd lower = g.sigma.topLeftCorner(d, d).llt().matrixL();
+    Random rng(set_.seed ^ (static_cast<std::uint64_t>(g.first_sample) << 32) ^
+               static_cast<std::uint64_t>(g.last_sample));
+    for (int n = 0; n < params_.plane_points; ++n) {
+      Eigen::VectorXd u(d);
+      for (int i = 0; i < d; ++i) u[i] = 1.5 * rng.normal();
+      Eigen::VectorXd z = lower * u;
+      z -= g.v.dot(z) * g.v;
+      const Eigen::VectorXd x = g.mu.head(d) + z;
+      for (int j = 0; j < num_k; ++j) log_n[static_cast<size_t>(j)] = log_density(view, j, x.data());
+      const int nearest = nearest_gaussian(log_n.data(), num_k);
+      if (nearest != k || !in_domain(view, log_n.data(), nearest)) continue;  // not active here
+      Eigen::VectorXd f(d), f_other(d);
+      region_velocity(view, k, x.data(), log_n.data(), f.data());
+      region_velocity(view, k - 1, x.data(), log_n.data(), f_other.data());
+      const long failed_before = result.c.failed;
+      tally(result.c, g.v.dot(f), f.norm());
+      tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
+      if (result.c.failed > failed_before && result.first_failure.empty()) {
+        std::ostringstream os;
+        os << "(c): on Phi^" << k + 1 << " at xi = (" << x.transpose() << "), v.f = " << g.v.dot(f);
+        result.first_failure = os.str();
+        if (stop_at_failure) return result;
+      }
+    }
+  }
+  return result;
+}
+
+Eigen::MatrixXd StabilityChecker::edge_seeds(const Mixture& model, int count) {
+  const auto columns = table_.columns(model.gaussians, model.packed);
+  const int num_k = model.size();
+  const double log_delta = std::log(model.delta);
+  std::vector<double> log_n(static_cast<size_t>(num_k));
+  std::vector<std::pair<double, Eigen::Index>> gap;
+  gap.reserve(static_cast<size_t>(table_.size()));
+  for (Eigen::Index p = 0; p < table_.size(); ++p) {
+    gather(columns, p, log_n.data());
+    gap.emplace_back(std::abs(log_mixture_density(log_n.data(), num_k) - log_delta), p);
+  }
+  const size_t n = std::min(gap.size(), static_cast<size_t>(count));
+  std::partial_sort(gap.begin(), gap.begin() + static_cast<std::ptrdiff_t>(n), gap.end());
+  Eigen::MatrixXd seeds(table_.points().rows(), static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) seeds.col(static_cast<Eigen::Index>(i)) = table_.points().col(gap[i].second);
+  return seeds;
+}
+
+void StabilityChecker::check_edge(const Mixture& model, Eigen::MatrixXd& edge,
+                                  int newton_iterations, StabilityResult& result) const {
+  const TrainerView view = model.view();
+  const int d = view.dim;
+  const int num_k = model.size();
+  const double log_delta = std::log(model.delta);
+  std::vector<double> log_n(static_cast<size_t>(num_k));
+  Vec gradient(d);
+  result.edge_points = 0;
+  result.d2 = ConditionCount{};
+  for (Eigen::Index p = 0; p < edge.cols(); ++p) {
+    Vec x = edge.col(p);
+    bool converged = false;
+    for (int it = 0; it <= newton_iterations; ++it) {
+      const double g = log_p_and_gradient(view, x, log_n.data(), gradient) - log_delta;
+      if (std::abs(g) < 1e-7) {  // p within 1e-7 (relative) of delta
+        converged = true;
+        break;
+      }
+      if (it == newton_iterations) break;
+      Vec step = (g / gradient.squaredNorm()) * gradient;
+      const double limit = 0.25 * diag_;
+      if (step.norm() > limit) step *= limit / step.norm();
+      x -= step;
+    }
+    edge.col(p) = x;
+    if (!converged || x.norm() <= 1e-12 * diag_) continue;
+    ++result.edge_points;
+    // Inside dynamics at the edge (as if in D) against the fallback A^1 xi outside.
+    const int nearest = nearest_gaussian(log_n.data(), num_k);
+    const int region = subregion(view, x.data(), nearest);
+    Vec f_in(d), f_out(d);
+    region_velocity(view, region, x.data(), log_n.data(), f_in.data());
+    detail::affine(view, 0, x.data(), false, f_out.data());  // the fallback A^1 xi
+    const double a = gradient.dot(f_in);   // < 0: f leaves D
+    const double b = gradient.dot(f_out);  // > 0: A^1 xi enters D
+    if (!(a < 0.0 && b > 0.0)) continue;   // no sliding here
+    const Vec sliding = (b * f_in - a * f_out) / (b - a);  // Filippov, tangent to edge
+    const Vec dir = motion_direction(model, region, x);
+    tally(result.d2, sliding.dot(dir), sliding.norm() * dir.norm());
+  }
+}
+
+}  // namespace bmds::trainer
