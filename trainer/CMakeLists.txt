@@ -5,8 +5,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_library(bmds_trainer STATIC
   src/atomic_write.cpp
+  src/example_demonstrations.cpp
+  src/load_csv.cpp
+  src/load_demonstrations.cpp
+  src/load_mat.cpp
   src/model_file.cpp
   src/packed_model.cpp
+  src/write_demonstrations_csv.cpp
 )
 add_library(bmds::trainer ALIAS bmds_trainer)
 target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,4 @@
-// Reading demonstrations from LASA .mat files and CSV files (format in README.md).
+// Reading demonstrations from LASA .mat files and CSV files (docs/input-formats.md).
 // Every problem throws InputError naming the file, line and field; nothing is half-loaded.
 #pragma once
 
@@ -28,5 +28,9 @@ Demonstrations load_csv(const std::string& path, const LoadOptions& options);
 /// strictly increasing time, end points that agree within the tolerance.
 Demonstrations load_demonstrations(const std::vector<std::string>& paths,
                                    const LoadOptions& options);
+
+/// The checks of load_demonstrations on demonstrations built in code (e.g. the bundled
+/// example): per-demo shapes, finiteness, time, then the set checks. Errors name demo.source.
+void check_demonstrations(const Demonstrations& demos, const LoadOptions& options);
 
 }  // namespace bmds::trainer

@@ -1,0 +1,140 @@
+// Loading a set of demonstration files and the checks that concern the set as a whole.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// "demos{3}: " for the demo "a.mat: demos{3}" of file "a.mat" (the file is named anyway).
+std::string who(const Demonstration& demo, const std::string& file) {
+  const std::string& source = demo.source;
+  if (source == file) return "";
+  if (source.compare(0, file.size() + 2, file + ": ") == 0) return source.substr(file.size() + 2) + ": ";
+  return source + ": ";
+}
+
+// One file name per demo (for InputError::file), `files[i]` belonging to `demos[i]`.
+void check_set(const Demonstrations& demos, const std::vector<std::string>& files,
+               const LoadOptions& options) {
+  if (demos.empty()) throw InputError("input", 0, "", "no demonstrations");
+  if (!(options.end_tolerance_rel >= 0.0 && std::isfinite(options.end_tolerance_rel))) {
+    throw InputError("options", 0, "end_tolerance_rel",
+                     "must be finite and >= 0, found " + number_text(options.end_tolerance_rel));
+  }
+  const Demonstration& first = demos.front();
+  const Eigen::Index d = first.pos.rows();
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    const Demonstration& demo = demos[i];
+    // Per-demo invariants: the loaders guarantee them, callers that build demos in code may not.
+    auto fail = [&](const std::string& problem) {
+      throw InputError(files[i], 0, "", who(demo, files[i]) + problem);
+    };
+    if (demo.pos.rows() != d) {
+      fail("dimension d = " + std::to_string(demo.pos.rows()) + ", but " + first.source +
+           " has d = " + std::to_string(d) + " (all demos must have the same dimension)");
+    }
+    if (d < 1 || d > kMaxInputDim) {
+      fail("dimension d = " + std::to_string(d) + " outside 1.." + std::to_string(kMaxInputDim));
+    }
+    const Eigen::Index samples = demo.pos.cols();
+    if (samples < 3) fail("only " + std::to_string(samples) + " samples; at least 3 are needed");
+    if (!demo.pos.allFinite()) fail("non-finite position");
+    if (demo.vel.size() != 0 && (demo.vel.rows() != d || demo.vel.cols() != samples)) {
+      fail("velocity shape differs from the position shape");
+    }
+    if (demo.vel.size() != 0 && !demo.vel.allFinite()) fail("non-finite velocity");
+    if (demo.time.size() != samples) fail("number of time stamps differs from the sample count");
+    if (!demo.time.allFinite()) fail("non-finite time stamp");
+    for (Eigen::Index s = 1; s < samples; ++s) {
+      if (!(demo.time[s] > demo.time[s - 1])) {
+        fail("time not strictly increasing at sample " + std::to_string(s + 1));
+      }
+    }
+  }
+
+  // The paper assumes one target: all demos end (nearly) at the same point. The scale is the
+  // diagonal L of the bounding box of all positions, as in the trainer's regularization.
+  Eigen::VectorXd lo = first.pos.rowwise().minCoeff();
+  Eigen::VectorXd hi = first.pos.rowwise().maxCoeff();
+  Eigen::VectorXd mean_end = Eigen::VectorXd::Zero(d);
+  for (const Demonstration& demo : demos) {
+    lo = lo.cwiseMin(demo.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(demo.pos.rowwise().maxCoeff());
+    mean_end += demo.pos.col(demo.pos.cols() - 1);
+  }
+  mean_end /= static_cast<double>(demos.size());
+  const double diagonal = (hi - lo).norm();
+  const double allowed = options.end_tolerance_rel * diagonal;
+  std::size_t worst = 0;
+  double worst_distance = -1.0;
+  for (std::size_t i = 0; i < demos.size(); ++i) {
+    const double distance = (demos[i].pos.col(demos[i].pos.cols() - 1) - mean_end).norm();
+    if (distance > worst_distance) {
+      worst_distance = distance;
+      worst = i;
+    }
+  }
+  if (worst_distance > allowed) {
+    throw InputError(files[worst], 0, "",
+                     who(demos[worst], files[worst]) + "ends " + number_text(worst_distance) +
+                         " away from the mean end point of all demos (the target); allowed: " +
+                         number_text(options.end_tolerance_rel) + " x bounding-box diagonal " +
+                         number_text(diagonal) + " = " + number_text(allowed) +
+                         " (the paper assumes one target shared by all demonstrations)");
+  }
+}
+
+}  // namespace
+
+Demonstrations load_demonstrations(const std::vector<std::string>& paths,
+                                   const LoadOptions& options) {
+  if (paths.empty()) throw InputError("input", 0, "", "no input files given");
+  Demonstrations all;
+  std::vector<std::string> files;
+  for (const std::string& path : paths) {
+    const std::string ext = lower_extension(path);
+    Demonstrations loaded;
+    if (ext == ".mat") {
+      loaded = load_mat(path);
+    } else if (ext == ".csv") {
+      loaded = load_csv(path, options);
+    } else {
+      throw InputError(path, 0, "",
+                       "unknown file type '" + ext + "' (expected .mat (LASA) or .csv)");
+    }
+    for (Demonstration& demo : loaded) {
+      all.push_back(std::move(demo));
+      files.push_back(path);
+    }
+  }
+  check_set(all, files, options);
+  return all;
+}
+
+void check_demonstrations(const Demonstrations& demos, const LoadOptions& options) {
+  std::vector<std::string> files;
+  files.reserve(demos.size());
+  for (const Demonstration& demo : demos) files.push_back(demo.source);
+  check_set(demos, files, options);
+}
+
+}  // namespace bmds::trainer

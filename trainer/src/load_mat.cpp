@@ -1,0 +1,262 @@
+// LASA-style MATLAB files read with libmatio: `demos` (cell array of structs, or a struct
+// array) with `pos`, `vel`, `t`, `dt` per demo and a file-level `dt` fallback.
+#include <matio.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+struct MatCloser {
+  void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct VarFreer {
+  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+using MatFile = std::unique_ptr<mat_t, MatCloser>;
+using MatVar = std::unique_ptr<matvar_t, VarFreer>;
+
+// matio reports problems through a global log hook (stderr by default). Keep the last message
+// so that it can go into our error, and keep stderr clean.
+thread_local std::string matio_last_message;
+
+void capture_matio_log(int /*log_level*/, char* message) {
+  matio_last_message = message != nullptr ? message : "";
+}
+
+std::string matio_detail() {
+  if (matio_last_message.empty()) return "";
+  return " (libmatio: " + matio_last_message + ")";
+}
+
+std::string shape_text(const matvar_t& var) {
+  std::string out;
+  for (int i = 0; i < var.rank; ++i) {
+    if (i > 0) out += "x";
+    out += std::to_string(var.dims[i]);
+  }
+  return out.empty() ? "0x0" : out;
+}
+
+std::size_t element_count(const matvar_t& var) {
+  std::size_t n = 1;
+  for (int i = 0; i < var.rank; ++i) n *= var.dims[i];
+  return var.rank > 0 ? n : 0;
+}
+
+// Reads the demos of one file; every failure names the file and the MATLAB-style field.
+class MatReader {
+ public:
+  explicit MatReader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+    throw InputError(path_, 0, field, problem);
+  }
+
+  // A real, non-complex 2-D double matrix, as d x S (MATLAB and Eigen are both column-major).
+  Eigen::MatrixXd real_matrix(const matvar_t& var, const std::string& field) const {
+    if (var.class_type != MAT_C_DOUBLE || var.data_type != MAT_T_DOUBLE || var.isLogical) {
+      fail(field, "expected a real double matrix, found MATLAB class " +
+                      class_name(var.class_type));
+    }
+    if (var.isComplex) fail(field, "expected real data, found complex numbers");
+    if (var.rank != 2) fail(field, "expected a 2-D matrix, found rank " + std::to_string(var.rank));
+    const auto rows = static_cast<Eigen::Index>(var.dims[0]);
+    const auto cols = static_cast<Eigen::Index>(var.dims[1]);
+    if (rows * cols > 0 && var.data == nullptr) fail(field, "data could not be read" + matio_detail());
+    Eigen::MatrixXd out(rows, cols);
+    if (rows * cols > 0) {
+      out = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(var.data), rows, cols);
+    }
+    for (Eigen::Index c = 0; c < cols; ++c) {
+      for (Eigen::Index r = 0; r < rows; ++r) {
+        if (!std::isfinite(out(r, c))) {
+          fail(field, std::string(std::isnan(out(r, c)) ? "NaN" : "Inf") + " at row " +
+                          std::to_string(r + 1) + ", column (sample) " + std::to_string(c + 1));
+        }
+      }
+    }
+    return out;
+  }
+
+  double positive_scalar(const matvar_t& var, const std::string& field) const {
+    const Eigen::MatrixXd m = real_matrix(var, field);
+    if (m.size() != 1) fail(field, "expected a scalar, found " + shape_text(var));
+    if (!(m(0, 0) > 0.0)) fail(field, "time step must be positive, found " + number(m(0, 0)));
+    return m(0, 0);
+  }
+
+  Demonstration demo(matvar_t& demos, bool is_cell, int index) const {
+    const std::string name =
+        is_cell ? "demos{" + std::to_string(index + 1) + "}" : "demos(" + std::to_string(index + 1) + ")";
+    matvar_t* holder = &demos;
+    std::size_t field_index = static_cast<std::size_t>(index);
+    if (is_cell) {
+      holder = Mat_VarGetCell(&demos, index);
+      if (holder == nullptr) fail(name, "cell could not be read" + matio_detail());
+      if (holder->class_type != MAT_C_STRUCT) {
+        fail(name, "expected a struct with 'pos', found MATLAB class " +
+                       class_name(holder->class_type));
+      }
+      if (element_count(*holder) != 1) {
+        fail(name, "expected a 1x1 struct, found " + shape_text(*holder));
+      }
+      field_index = 0;
+    }
+    auto field = [&](const char* key) {
+      return Mat_VarGetStructFieldByName(holder, key, field_index);
+    };
+
+    Demonstration out;
+    out.source = path_ + ": " + name;
+    const matvar_t* pos = field("pos");
+    if (pos == nullptr) fail(name + ".pos", "missing (each demo needs 'pos', d x S)");
+    out.pos = real_matrix(*pos, name + ".pos");
+    const Eigen::Index d = out.pos.rows();
+    const Eigen::Index samples = out.pos.cols();
+    if (d < 1) fail(name + ".pos", "empty (" + shape_text(*pos) + ")");
+    if (d > kMaxInputDim) {
+      fail(name + ".pos", "dimension d = " + std::to_string(d) + " (rows) is above the maximum " +
+                              std::to_string(kMaxInputDim) + "; pos must be d x S");
+    }
+    if (samples < 3) {
+      fail(name + ".pos", "only " + std::to_string(samples) +
+                              " sample(s) (columns); at least 3 are needed");
+    }
+
+    // LASA's vel is the forward difference with vel(:, S) = 0 (padding): kept as is, the
+    // trainer's preprocessing replaces that padding.
+    if (const matvar_t* vel = field("vel")) {
+      out.vel = real_matrix(*vel, name + ".vel");
+      if (out.vel.rows() != d || out.vel.cols() != samples) {
+        fail(name + ".vel", "shape " + shape_text(*vel) + " differs from pos's " +
+                                shape_text(*pos));
+      }
+    }
+
+    if (const matvar_t* t = field("t")) {
+      const Eigen::MatrixXd time = real_matrix(*t, name + ".t");
+      if (time.size() != samples || (time.rows() != 1 && time.cols() != 1)) {
+        fail(name + ".t", "expected a vector of " + std::to_string(samples) +
+                              " time stamps (one per column of pos), found " + shape_text(*t));
+      }
+      out.time = Eigen::Map<const Eigen::VectorXd>(time.data(), samples);
+      for (Eigen::Index i = 1; i < samples; ++i) {
+        if (!(out.time[i] > out.time[i - 1])) {
+          fail(name + ".t", "time not strictly increasing at sample " + std::to_string(i + 1) +
+                                " (" + number(out.time[i - 1]) + " then " + number(out.time[i]) +
+                                ")");
+        }
+      }
+    } else {
+      double dt = 0.0;
+      if (const matvar_t* demo_dt = field("dt")) {
+        dt = positive_scalar(*demo_dt, name + ".dt");
+      } else if (file_dt_) {
+        dt = *file_dt_;
+      } else {
+        fail(name + ".t", "no time: the demo has neither 't' nor 'dt', and the file has no 'dt'");
+      }
+      out.time.resize(samples);
+      for (Eigen::Index i = 0; i < samples; ++i) out.time[i] = static_cast<double>(i) * dt;
+    }
+    return out;
+  }
+
+  Demonstrations read() {
+    std::FILE* probe = std::fopen(path_.c_str(), "rb");
+    if (probe == nullptr) fail("", std::string("cannot open: ") + std::strerror(errno));
+    std::fclose(probe);
+
+    matio_last_message.clear();
+    Mat_LogInitFunc("bmds", capture_matio_log);
+    MatFile mat(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
+    if (!mat) fail("", "not a MATLAB MAT file (or an unsupported version)" + matio_detail());
+
+    std::vector<std::string> names;
+    while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
+      if (info->name != nullptr) names.emplace_back(info->name);
+    }
+    auto has = [&](const std::string& n) {
+      for (const auto& x : names) {
+        if (x == n) return true;
+      }
+      return false;
+    };
+
+    if (has("dt")) {
+      MatVar dt(Mat_VarRead(mat.get(), "dt"));
+      if (!dt) fail("dt", "could not be read" + matio_detail());
+      file_dt_ = positive_scalar(*dt, "dt");
+    }
+    if (!has("demos")) {
+      std::string found;
+      for (const auto& n : names) found += (found.empty() ? "" : ", ") + n;
+      fail("demos", "missing: the file has no variable 'demos' (it holds: " +
+                        (found.empty() ? std::string("nothing readable") : found) + ")");
+    }
+    MatVar demos(Mat_VarRead(mat.get(), "demos"));
+    if (!demos) fail("demos", "could not be read" + matio_detail());
+    const bool is_cell = demos->class_type == MAT_C_CELL;
+    if (!is_cell && demos->class_type != MAT_C_STRUCT) {
+      fail("demos", "expected a cell array of structs (or a struct array), found MATLAB class " +
+                        class_name(demos->class_type));
+    }
+    const std::size_t count = element_count(*demos);
+    if (count == 0) fail("demos", "empty (" + shape_text(*demos) + "): no demonstrations");
+    Demonstrations out;
+    out.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) out.push_back(demo(*demos, is_cell, static_cast<int>(i)));
+    return out;
+  }
+
+ private:
+  static std::string number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return buf;
+  }
+
+  static std::string class_name(matio_classes c) {
+    switch (c) {
+      case MAT_C_EMPTY: return "empty";
+      case MAT_C_CELL: return "cell";
+      case MAT_C_STRUCT: return "struct";
+      case MAT_C_OBJECT: return "object";
+      case MAT_C_CHAR: return "char";
+      case MAT_C_SPARSE: return "sparse";
+      case MAT_C_DOUBLE: return "double";
+      case MAT_C_SINGLE: return "single";
+      case MAT_C_INT8: return "int8";
+      case MAT_C_UINT8: return "uint8";
+      case MAT_C_INT16: return "int16";
+      case MAT_C_UINT16: return "uint16";
+      case MAT_C_INT32: return "int32";
+      case MAT_C_UINT32: return "uint32";
+      case MAT_C_INT64: return "int64";
+      case MAT_C_UINT64: return "uint64";
+      case MAT_C_FUNCTION: return "function";
+      case MAT_C_OPAQUE: return "opaque";
+    }
+    return "unknown";
+  }
+
+  std::string path_;
+  std::optional<double> file_dt_;
+};
+
+}  // namespace
+
+Demonstrations load_mat(const std::string& path) { return MatReader(path).read(); }
+
+}  // namespace bmds::trainer
