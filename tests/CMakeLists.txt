@@ -17,3 +17,9 @@ function(bmds_add_test name)
 endfunction()
 
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
+
+# The loader tests write bad .mat files with libmatio.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
+  LIBS bmds::trainer PkgConfig::MATIO)

@@ -34,8 +34,12 @@ class PortableRandom {
 
 // Minimum-jerk profile s^3 (10 - 15 s + 6 s^2) and its derivative 30 s^2 (1 - s)^2: the
 // bell-shaped speed of human reaching motions.
-double min_jerk(double s) { return s * s * s * (10.0 + s * (-15.0 + 6.0 * s)); }
-double min_jerk_rate(double s) { return 30.0 * s * s * (1.0 - s) * (1.0 - s); }
+double min_jerk(double s) {
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+double min_jerk_rate(double s) {
+  return 30.0 * s * s * (1.0 - s) * (1.0 - s);
+}
 
 struct DemoParameters {
   double radius;       // start distance from the target
@@ -114,8 +118,8 @@ Demonstrations make_example_demonstrations(std::uint64_t seed, int num_demos) {
   demos.reserve(static_cast<std::size_t>(num_demos));
   for (int k = 0; k < num_demos; ++k) {
     const DemoParameters p = draw_parameters(random);
-    demos.push_back(make_demo(p, "example(seed " + std::to_string(seed) + "): demo " +
-                                     std::to_string(k + 1)));
+    demos.push_back(
+        make_demo(p, "example(seed " + std::to_string(seed) + "): demo " + std::to_string(k + 1)));
   }
   return demos;
 }

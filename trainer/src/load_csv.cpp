@@ -148,7 +148,8 @@ class CsvReader {
         if (seen == name) fail(line_no, name, "duplicate column");
       }
       layout.names.push_back(name);
-      if (name.empty()) fail(line_no, "", "empty column name (field " + std::to_string(i + 1) + ")");
+      if (name.empty())
+        fail(line_no, "", "empty column name (field " + std::to_string(i + 1) + ")");
       if (name == "t") {
         layout.t_col = field;
       } else if (name == "demo") {
@@ -180,8 +181,7 @@ class CsvReader {
       for (int k = 1; k <= dim; ++k) {
         if (vs.count(k) == 0) {
           fail(line_no, "v" + std::to_string(k),
-               "missing: velocity columns must be all of v1..v" + std::to_string(dim) +
-                   " or none");
+               "missing: velocity columns must be all of v1..v" + std::to_string(dim) + " or none");
         }
       }
       if (vs.rbegin()->first > dim) {
@@ -195,8 +195,9 @@ class CsvReader {
              "missing: no time column 't' and no sample period given (LoadOptions::dt, --dt)");
       }
       if (!(std::isfinite(*options_.dt) && *options_.dt > 0.0)) {
-        fail(0, "dt", "the given sample period must be positive and finite, found " +
-                          number_text(*options_.dt));
+        fail(0, "dt",
+             "the given sample period must be positive and finite, found " +
+                 number_text(*options_.dt));
       }
     }
     layout.dim = dim;
@@ -219,8 +220,9 @@ class CsvReader {
     const auto fields = split_fields(text);
     if (fields.size() != layout.names.size()) {
       fail(line_no, "",
-           "expected " + std::to_string(layout.names.size()) + " fields (as in the header on line " +
-               std::to_string(header_line_) + "), found " + std::to_string(fields.size()));
+           "expected " + std::to_string(layout.names.size()) +
+               " fields (as in the header on line " + std::to_string(header_line_) + "), found " +
+               std::to_string(fields.size()));
     }
     std::string name;
     if (layout.demo_col >= 0) {
@@ -276,18 +278,20 @@ class CsvReader {
                  "-" + std::to_string(rows.last_line) + "); at least 3 are needed");
       }
       Demonstration demo;
-      demo.source = which.empty() ? path_
-                                  : path_ + ": " + which + " (lines " +
-                                        std::to_string(rows.first_line) + "-" +
-                                        std::to_string(rows.last_line) + ")";
+      demo.source = which.empty()
+                        ? path_
+                        : path_ + ": " + which + " (lines " + std::to_string(rows.first_line) +
+                              "-" + std::to_string(rows.last_line) + ")";
       // Stored one sample per row, i.e. d x S column-major.
       demo.pos = Eigen::Map<const Eigen::MatrixXd>(rows.pos.data(), d, samples);
-      if (!rows.vel.empty()) demo.vel = Eigen::Map<const Eigen::MatrixXd>(rows.vel.data(), d, samples);
+      if (!rows.vel.empty())
+        demo.vel = Eigen::Map<const Eigen::MatrixXd>(rows.vel.data(), d, samples);
       if (layout.t_col >= 0) {
         demo.time = Eigen::Map<const Eigen::VectorXd>(rows.time.data(), samples);
       } else {
         demo.time.resize(samples);
-        for (Eigen::Index i = 0; i < samples; ++i) demo.time[i] = static_cast<double>(i) * *options_.dt;
+        for (Eigen::Index i = 0; i < samples; ++i)
+          demo.time[i] = static_cast<double>(i) * *options_.dt;
       }
       out.push_back(std::move(demo));
     }

@@ -28,7 +28,8 @@ std::string lower_extension(const std::string& path) {
 std::string who(const Demonstration& demo, const std::string& file) {
   const std::string& source = demo.source;
   if (source == file) return "";
-  if (source.compare(0, file.size() + 2, file + ": ") == 0) return source.substr(file.size() + 2) + ": ";
+  if (source.compare(0, file.size() + 2, file + ": ") == 0)
+    return source.substr(file.size() + 2) + ": ";
   return source + ": ";
 }
 

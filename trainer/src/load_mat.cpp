@@ -4,8 +4,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -54,6 +56,51 @@ std::size_t element_count(const matvar_t& var) {
   return var.rank > 0 ? n : 0;
 }
 
+// A truncated MAT 5 file is not always noticed by libmatio (a cut inside a field's data can
+// come back as a complete-looking variable), so check that every top-level data element
+// fits in the file: 128-byte header, then elements of an 8-byte tag (type, byte count) and data.
+std::optional<std::string> mat5_truncation(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return std::nullopt;
+  std::error_code ec;
+  const auto size = static_cast<std::uint64_t>(std::filesystem::file_size(path, ec));
+  unsigned char header[128];
+  std::optional<std::string> problem;
+  if (!ec && std::fread(header, 1, sizeof header, file) == sizeof header) {
+    const bool little = header[126] == 'I' && header[127] == 'M';  // written as uint16 'MI'
+    auto u32 = [little](const unsigned char* b) {
+      return little ? (std::uint32_t{b[3]} << 24) | (std::uint32_t{b[2]} << 16) |
+                          (std::uint32_t{b[1]} << 8) | std::uint32_t{b[0]}
+                    : (std::uint32_t{b[0]} << 24) | (std::uint32_t{b[1]} << 16) |
+                          (std::uint32_t{b[2]} << 8) | std::uint32_t{b[3]};
+    };
+    std::uint64_t offset = 128;
+    unsigned char tag[8];
+    while (offset + 8 <= size && !problem) {
+      if (std::fseek(file, static_cast<long>(offset), SEEK_SET) != 0 ||
+          std::fread(tag, 1, sizeof tag, file) != sizeof tag) {
+        problem = "cannot read the data element at byte " + std::to_string(offset);
+        break;
+      }
+      const std::uint32_t type = u32(tag);
+      std::uint64_t bytes = u32(tag + 4);
+      if (type != 15) bytes = (bytes + 7) / 8 * 8;  // uncompressed elements are 8-byte aligned
+      if (offset + 8 + bytes > size) {
+        problem = "truncated: the data element at byte " + std::to_string(offset) + " needs " +
+                  std::to_string(bytes) + " bytes, the file has " +
+                  std::to_string(size - offset - 8) + " left";
+      }
+      offset += 8 + bytes;
+    }
+    if (!problem && offset < size) {
+      problem = "truncated: " + std::to_string(size - offset) + " byte(s) at byte " +
+                std::to_string(offset) + " are not a complete data element";
+    }
+  }
+  std::fclose(file);
+  return problem;
+}
+
 // Reads the demos of one file; every failure names the file and the MATLAB-style field.
 class MatReader {
  public:
@@ -65,15 +112,17 @@ class MatReader {
 
   // A real, non-complex 2-D double matrix, as d x S (MATLAB and Eigen are both column-major).
   Eigen::MatrixXd real_matrix(const matvar_t& var, const std::string& field) const {
+    if (var.class_type == MAT_C_EMPTY) fail(field, unreadable());
     if (var.class_type != MAT_C_DOUBLE || var.data_type != MAT_T_DOUBLE || var.isLogical) {
-      fail(field, "expected a real double matrix, found MATLAB class " +
-                      class_name(var.class_type));
+      fail(field,
+           "expected a real double matrix, found MATLAB class " + class_name(var.class_type));
     }
     if (var.isComplex) fail(field, "expected real data, found complex numbers");
     if (var.rank != 2) fail(field, "expected a 2-D matrix, found rank " + std::to_string(var.rank));
     const auto rows = static_cast<Eigen::Index>(var.dims[0]);
     const auto cols = static_cast<Eigen::Index>(var.dims[1]);
-    if (rows * cols > 0 && var.data == nullptr) fail(field, "data could not be read" + matio_detail());
+    if (rows * cols > 0 && var.data == nullptr)
+      fail(field, "data could not be read" + matio_detail());
     Eigen::MatrixXd out(rows, cols);
     if (rows * cols > 0) {
       out = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(var.data), rows, cols);
@@ -97,16 +146,16 @@ class MatReader {
   }
 
   Demonstration demo(matvar_t& demos, bool is_cell, int index) const {
-    const std::string name =
-        is_cell ? "demos{" + std::to_string(index + 1) + "}" : "demos(" + std::to_string(index + 1) + ")";
+    const std::string name = is_cell ? "demos{" + std::to_string(index + 1) + "}"
+                                     : "demos(" + std::to_string(index + 1) + ")";
     matvar_t* holder = &demos;
     std::size_t field_index = static_cast<std::size_t>(index);
     if (is_cell) {
       holder = Mat_VarGetCell(&demos, index);
-      if (holder == nullptr) fail(name, "cell could not be read" + matio_detail());
+      if (holder == nullptr || holder->class_type == MAT_C_EMPTY) fail(name, unreadable());
       if (holder->class_type != MAT_C_STRUCT) {
-        fail(name, "expected a struct with 'pos', found MATLAB class " +
-                       class_name(holder->class_type));
+        fail(name,
+             "expected a struct with 'pos', found MATLAB class " + class_name(holder->class_type));
       }
       if (element_count(*holder) != 1) {
         fail(name, "expected a 1x1 struct, found " + shape_text(*holder));
@@ -130,8 +179,8 @@ class MatReader {
                               std::to_string(kMaxInputDim) + "; pos must be d x S");
     }
     if (samples < 3) {
-      fail(name + ".pos", "only " + std::to_string(samples) +
-                              " sample(s) (columns); at least 3 are needed");
+      fail(name + ".pos",
+           "only " + std::to_string(samples) + " sample(s) (columns); at least 3 are needed");
     }
 
     // LASA's vel is the forward difference with vel(:, S) = 0 (padding): kept as is, the
@@ -139,8 +188,8 @@ class MatReader {
     if (const matvar_t* vel = field("vel")) {
       out.vel = real_matrix(*vel, name + ".vel");
       if (out.vel.rows() != d || out.vel.cols() != samples) {
-        fail(name + ".vel", "shape " + shape_text(*vel) + " differs from pos's " +
-                                shape_text(*pos));
+        fail(name + ".vel",
+             "shape " + shape_text(*vel) + " differs from pos's " + shape_text(*pos));
       }
     }
 
@@ -177,11 +226,21 @@ class MatReader {
     std::FILE* probe = std::fopen(path_.c_str(), "rb");
     if (probe == nullptr) fail("", std::string("cannot open: ") + std::strerror(errno));
     std::fclose(probe);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) fail("", "cannot read: is a directory");
+    const auto size = std::filesystem::file_size(path_, ec);
+    if (!ec && size < 128) {
+      fail("", "not a MATLAB MAT file: " + std::to_string(size) +
+                   " bytes, shorter than the 128-byte MAT header");
+    }
 
     matio_last_message.clear();
     Mat_LogInitFunc("bmds", capture_matio_log);
     MatFile mat(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
     if (!mat) fail("", "not a MATLAB MAT file (or an unsupported version)" + matio_detail());
+    if (Mat_GetVersion(mat.get()) == MAT_FT_MAT5) {
+      if (const auto problem = mat5_truncation(path_)) fail("", *problem);
+    }
 
     std::vector<std::string> names;
     while (MatVar info{Mat_VarReadNextInfo(mat.get())}) {
@@ -216,11 +275,17 @@ class MatReader {
     if (count == 0) fail("demos", "empty (" + shape_text(*demos) + "): no demonstrations");
     Demonstrations out;
     out.reserve(count);
-    for (std::size_t i = 0; i < count; ++i) out.push_back(demo(*demos, is_cell, static_cast<int>(i)));
+    for (std::size_t i = 0; i < count; ++i)
+      out.push_back(demo(*demos, is_cell, static_cast<int>(i)));
     return out;
   }
 
  private:
+  // matio marks what it could not read as class "empty" (MATLAB itself stores [] as double).
+  static std::string unreadable() {
+    return "empty or unreadable (is the file truncated or damaged?)" + matio_detail();
+  }
+
   static std::string number(double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", x);
@@ -229,24 +294,42 @@ class MatReader {
 
   static std::string class_name(matio_classes c) {
     switch (c) {
-      case MAT_C_EMPTY: return "empty";
-      case MAT_C_CELL: return "cell";
-      case MAT_C_STRUCT: return "struct";
-      case MAT_C_OBJECT: return "object";
-      case MAT_C_CHAR: return "char";
-      case MAT_C_SPARSE: return "sparse";
-      case MAT_C_DOUBLE: return "double";
-      case MAT_C_SINGLE: return "single";
-      case MAT_C_INT8: return "int8";
-      case MAT_C_UINT8: return "uint8";
-      case MAT_C_INT16: return "int16";
-      case MAT_C_UINT16: return "uint16";
-      case MAT_C_INT32: return "int32";
-      case MAT_C_UINT32: return "uint32";
-      case MAT_C_INT64: return "int64";
-      case MAT_C_UINT64: return "uint64";
-      case MAT_C_FUNCTION: return "function";
-      case MAT_C_OPAQUE: return "opaque";
+      case MAT_C_EMPTY:
+        return "empty";
+      case MAT_C_CELL:
+        return "cell";
+      case MAT_C_STRUCT:
+        return "struct";
+      case MAT_C_OBJECT:
+        return "object";
+      case MAT_C_CHAR:
+        return "char";
+      case MAT_C_SPARSE:
+        return "sparse";
+      case MAT_C_DOUBLE:
+        return "double";
+      case MAT_C_SINGLE:
+        return "single";
+      case MAT_C_INT8:
+        return "int8";
+      case MAT_C_UINT8:
+        return "uint8";
+      case MAT_C_INT16:
+        return "int16";
+      case MAT_C_UINT16:
+        return "uint16";
+      case MAT_C_INT32:
+        return "int32";
+      case MAT_C_UINT32:
+        return "uint32";
+      case MAT_C_INT64:
+        return "int64";
+      case MAT_C_UINT64:
+        return "uint64";
+      case MAT_C_FUNCTION:
+        return "function";
+      case MAT_C_OPAQUE:
+        return "opaque";
     }
     return "unknown";
   }
@@ -257,6 +340,8 @@ class MatReader {
 
 }  // namespace
 
-Demonstrations load_mat(const std::string& path) { return MatReader(path).read(); }
+Demonstrations load_mat(const std::string& path) {
+  return MatReader(path).read();
+}
 
 }  // namespace bmds::trainer

@@ -32,8 +32,8 @@ void write_demonstrations_csv(const Demonstrations& demos, const std::string& pa
       throw std::invalid_argument(path + ": " + demo.source + ": velocity shape differs");
     }
   }
-  std::string out = "# bmds demonstrations: " + std::to_string(demos.size()) + " demos, d = " +
-                    std::to_string(d) + " (format: docs/input-formats.md)\n";
+  std::string out = "# bmds demonstrations: " + std::to_string(demos.size()) +
+                    " demos, d = " + std::to_string(d) + " (format: docs/input-formats.md)\n";
   out += "demo,t";
   for (Eigen::Index k = 1; k <= d; ++k) out += ",x" + std::to_string(k);
   for (Eigen::Index k = 1; with_vel && k <= d; ++k) out += ",v" + std::to_string(k);

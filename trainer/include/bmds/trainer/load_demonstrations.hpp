@@ -11,9 +11,9 @@
 namespace bmds::trainer {
 
 struct LoadOptions {
-  std::optional<double> dt;        ///< sample period [s] for CSV files without a time column
-  double end_tolerance_rel = 0.05; ///< demos' end points may differ by this fraction of the
-                                   ///< bounding-box diagonal (the paper assumes one target)
+  std::optional<double> dt;         ///< sample period [s] for CSV files without a time column
+  double end_tolerance_rel = 0.05;  ///< demos' end points may differ by this fraction of the
+                                    ///< bounding-box diagonal (the paper assumes one target)
 };
 
 /// A LASA-style MATLAB file: `demos`, a cell array of structs with `pos` (d x S), optional
