@@ -2,5 +2,6 @@ find_package(CLI11 REQUIRED)
 
 add_executable(bmds
   main.cpp
+  example_command.cpp
 )
 target_link_libraries(bmds PRIVATE bmds::trainer CLI11::CLI11 bmds::warnings)
