@@ -328,6 +328,16 @@ TEST_CASE("load_mat: wrong shapes, types and sizes") {
   const std::string bad_dt = one("baddt.mat", {{"pos", mat_double(pos)}, {"dt", mat_scalar(0.0)}});
   require_input_error([&] { bmds::trainer::load_mat(bad_dt); }, bad_dt, 0, "demos{2}.dt",
                       "positive");
+  const std::string bad_file_dt = write_mat(
+      dir, "badfiledt.mat",
+      {mat_double(Eigen::MatrixXd::Ones(1, 2), "dt"),
+       mat_cell({mat_struct(lasa_fields(pos, 0.1)), mat_struct({{"pos", mat_double(pos)}})})});
+  require_input_error([&] { bmds::trainer::load_mat(bad_file_dt); }, bad_file_dt, 0, "dt",
+                      "expected a scalar, found 1x2");
+  const std::string unused_file_dt = write_mat(dir, "unuseddt.mat",
+                                               {mat_double(Eigen::MatrixXd::Ones(1, 2), "dt"),
+                                                mat_cell({mat_struct(lasa_fields(pos, 0.1))})});
+  CHECK(bmds::trainer::load_mat(unused_file_dt).size() == 1);  // only checked where it is used
 }
 
 TEST_CASE("load_mat: NaN and Inf name the demo and the sample") {

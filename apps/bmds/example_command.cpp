@@ -52,7 +52,8 @@ void add_example_command(CLI::App& app, Commands& commands) {
   sub->add_option("--demos", options->demos, "Number of demonstrations")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  sub->callback([options, &commands] { commands.run = [options] { return run_example(*options); }; });
+  sub->callback(
+      [options, &commands] { commands.run = [options] { return run_example(*options); }; });
 }
 
 }  // namespace bmds::app

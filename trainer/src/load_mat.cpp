@@ -3,6 +3,7 @@
 #include <matio.h>
 
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -50,10 +51,37 @@ std::string shape_text(const matvar_t& var) {
   return out.empty() ? "0x0" : out;
 }
 
+// Product of the dimensions; SIZE_MAX when it overflows (a damaged file).
 std::size_t element_count(const matvar_t& var) {
+  if (var.rank <= 0 || var.dims == nullptr) return 0;
   std::size_t n = 1;
-  for (int i = 0; i < var.rank; ++i) n *= var.dims[i];
-  return var.rank > 0 ? n : 0;
+  for (int i = 0; i < var.rank; ++i) {
+    if (__builtin_mul_overflow(n, var.dims[i], &n)) return SIZE_MAX;
+  }
+  return n;
+}
+
+// Entry i of a cell's or struct array's table of matvar_t pointers. libmatio's own
+// accessors (Mat_VarGetCell, Mat_VarGetStructFieldByName) do not check the table and crash
+// on some damaged files (found by mutating LASA files); this checks it first.
+matvar_t* pointer_entry(const matvar_t& var, std::size_t i) {
+  if (var.data == nullptr || var.data_size != static_cast<int>(sizeof(matvar_t*))) return nullptr;
+  if (var.nbytes / sizeof(matvar_t*) <= i) return nullptr;
+  return static_cast<matvar_t* const*>(var.data)[i];
+}
+
+// Field `name` of element `index` of a struct array, or nullptr.
+matvar_t* struct_field(const matvar_t& var, const char* name, std::size_t index) {
+  if (var.class_type != MAT_C_STRUCT) return nullptr;
+  const unsigned count = Mat_VarGetNumberOfFields(const_cast<matvar_t*>(&var));
+  char* const* names = Mat_VarGetStructFieldnames(&var);
+  if (names == nullptr) return nullptr;
+  for (unsigned f = 0; f < count; ++f) {
+    if (names[f] != nullptr && std::strcmp(names[f], name) == 0) {
+      return pointer_entry(var, index * count + f);
+    }
+  }
+  return nullptr;
 }
 
 // A truncated MAT 5 file is not always noticed by libmatio (a cut inside a field's data can
@@ -121,8 +149,11 @@ class MatReader {
     if (var.rank != 2) fail(field, "expected a 2-D matrix, found rank " + std::to_string(var.rank));
     const auto rows = static_cast<Eigen::Index>(var.dims[0]);
     const auto cols = static_cast<Eigen::Index>(var.dims[1]);
-    if (rows * cols > 0 && var.data == nullptr)
+    const std::size_t count = element_count(var);
+    if (count > 0 && (var.data == nullptr || var.data_size != static_cast<int>(sizeof(double)) ||
+                      var.nbytes / sizeof(double) < count)) {
       fail(field, "data could not be read" + matio_detail());
+    }
     Eigen::MatrixXd out(rows, cols);
     if (rows * cols > 0) {
       out = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(var.data), rows, cols);
@@ -151,7 +182,7 @@ class MatReader {
     matvar_t* holder = &demos;
     std::size_t field_index = static_cast<std::size_t>(index);
     if (is_cell) {
-      holder = Mat_VarGetCell(&demos, index);
+      holder = pointer_entry(demos, field_index);
       if (holder == nullptr || holder->class_type == MAT_C_EMPTY) fail(name, unreadable());
       if (holder->class_type != MAT_C_STRUCT) {
         fail(name,
@@ -162,9 +193,7 @@ class MatReader {
       }
       field_index = 0;
     }
-    auto field = [&](const char* key) {
-      return Mat_VarGetStructFieldByName(holder, key, field_index);
-    };
+    auto field = [&](const char* key) { return struct_field(*holder, key, field_index); };
 
     Demonstration out;
     out.source = path_ + ": " + name;
@@ -212,7 +241,7 @@ class MatReader {
       if (const matvar_t* demo_dt = field("dt")) {
         dt = positive_scalar(*demo_dt, name + ".dt");
       } else if (file_dt_) {
-        dt = *file_dt_;
+        dt = positive_scalar(*file_dt_, "dt");  // checked only where it is used
       } else {
         fail(name + ".t", "no time: the demo has neither 't' nor 'dt', and the file has no 'dt'");
       }
@@ -254,9 +283,8 @@ class MatReader {
     };
 
     if (has("dt")) {
-      MatVar dt(Mat_VarRead(mat.get(), "dt"));
-      if (!dt) fail("dt", "could not be read" + matio_detail());
-      file_dt_ = positive_scalar(*dt, "dt");
+      file_dt_.reset(Mat_VarRead(mat.get(), "dt"));
+      if (!file_dt_) fail("dt", "could not be read" + matio_detail());
     }
     if (!has("demos")) {
       std::string found;
@@ -273,6 +301,10 @@ class MatReader {
     }
     const std::size_t count = element_count(*demos);
     if (count == 0) fail("demos", "empty (" + shape_text(*demos) + "): no demonstrations");
+    const std::size_t fields = is_cell ? 1 : Mat_VarGetNumberOfFields(demos.get());
+    if (fields == 0 || count > INT_MAX || pointer_entry(*demos, count * fields - 1) == nullptr) {
+      fail("demos", unreadable());
+    }
     Demonstrations out;
     out.reserve(count);
     for (std::size_t i = 0; i < count; ++i)
@@ -335,7 +367,7 @@ class MatReader {
   }
 
   std::string path_;
-  std::optional<double> file_dt_;
+  MatVar file_dt_;  ///< the file-level `dt`, the time step of demos without `t` and `dt`
 };
 
 }  // namespace
