@@ -9,7 +9,11 @@ add_library(bmds_trainer STATIC
   src/check_set.cpp
   src/convergence.cpp
   src/density_table.cpp
+  src/example_demonstrations.cpp
   src/gaussian_fit.cpp
+  src/load_csv.cpp
+  src/load_demonstrations.cpp
+  src/load_mat.cpp
   src/mixture.cpp
   src/model_file.cpp
   src/packed_model.cpp
@@ -17,6 +21,7 @@ add_library(bmds_trainer STATIC
   src/sha256.cpp
   src/stability.cpp
   src/train.cpp
+  src/write_demonstrations_csv.cpp
 )
 add_library(bmds::trainer ALIAS bmds_trainer)
 target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -3,6 +3,7 @@ find_package(CLI11 REQUIRED)
 add_executable(bmds
   commands.cpp
   main.cpp
+  example_command.cpp
   train_command.cpp
 )
 target_link_libraries(bmds PRIVATE bmds::trainer CLI11::CLI11 bmds::warnings)

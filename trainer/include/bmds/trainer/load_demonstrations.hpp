@@ -1,4 +1,4 @@
-// Reading demonstrations from LASA .mat files and CSV files (format in README.md).
+// Reading demonstrations from LASA .mat files and CSV files (docs/input-formats.md).
 // Every problem throws InputError naming the file, line and field; nothing is half-loaded.
 #pragma once
 
@@ -11,9 +11,9 @@
 namespace bmds::trainer {
 
 struct LoadOptions {
-  std::optional<double> dt;        ///< sample period [s] for CSV files without a time column
-  double end_tolerance_rel = 0.05; ///< demos' end points may differ by this fraction of the
-                                   ///< bounding-box diagonal (the paper assumes one target)
+  std::optional<double> dt;         ///< sample period [s] for CSV files without a time column
+  double end_tolerance_rel = 0.05;  ///< demos' end points may differ by this fraction of the
+                                    ///< bounding-box diagonal (the paper assumes one target)
 };
 
 /// A LASA-style MATLAB file: `demos`, a cell array of structs with `pos` (d x S), optional
@@ -28,5 +28,9 @@ Demonstrations load_csv(const std::string& path, const LoadOptions& options);
 /// strictly increasing time, end points that agree within the tolerance.
 Demonstrations load_demonstrations(const std::vector<std::string>& paths,
                                    const LoadOptions& options);
+
+/// The checks of load_demonstrations on demonstrations built in code (e.g. the bundled
+/// example): per-demo shapes, finiteness, time, then the set checks. Errors name demo.source.
+void check_demonstrations(const Demonstrations& demos, const LoadOptions& options);
 
 }  // namespace bmds::trainer
