@@ -17,6 +17,7 @@ add_library(bmds_trainer STATIC
   src/mixture.cpp
   src/model_file.cpp
   src/packed_model.cpp
+  src/patterns.cpp
   src/preprocess.cpp
   src/sha256.cpp
   src/stability.cpp

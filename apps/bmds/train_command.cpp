@@ -21,8 +21,24 @@ struct TrainOptions {
   trainer::LoadOptions load;
   double dt = 0.0;
   double e_max = 0.0;
+  std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all
   bool quiet = false;
 };
+
+// Keeps the demos listed (1-based, in the order of the input files); empty keeps all.
+trainer::Demonstrations select_demos(trainer::Demonstrations all, const std::vector<int>& picks) {
+  if (picks.empty()) return all;
+  trainer::Demonstrations out;
+  for (int pick : picks) {
+    if (pick < 1 || pick > static_cast<int>(all.size())) {
+      throw trainer::InputError("--demos", 0, "", "demo " + std::to_string(pick) +
+                                " does not exist (the inputs hold " + std::to_string(all.size()) +
+                                " demonstrations)");
+    }
+    out.push_back(all[static_cast<size_t>(pick - 1)]);
+  }
+  return out;
+}
 
 std::string file_name(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -96,13 +112,17 @@ void add_train_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--validation-points", p.validation_points, "Fresh points for the final validation")->capture_default_str();
   cmd->add_option("--dt", opt->dt, "Sample period [s] for CSV files without a t column");
   cmd->add_option("--end-tolerance", opt->load.end_tolerance_rel, "Demo end points may differ by this x box diagonal")->capture_default_str();
+  cmd->add_option("--demos", opt->demos, "Use only these demos (1-based, over all inputs), e.g. --demos 1,2,3")
+      ->delimiter(',');
+  cmd->add_option("--pattern-similarity", p.pattern_similarity, "Demos whose velocity directions agree less than this (mean cosine) are different patterns: refused")->capture_default_str();
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress lines on stderr");
   cmd->callback([opt, &commands] {
     commands.run = [opt]() -> int {
       if (opt->dt > 0.0) opt->load.dt = opt->dt;
       if (opt->e_max > 0.0) opt->params.e_max = opt->e_max;
       try {
-        const trainer::Demonstrations demos = trainer::load_demonstrations(opt->inputs, opt->load);
+        const trainer::Demonstrations demos =
+            select_demos(trainer::load_demonstrations(opt->inputs, opt->load), opt->demos);
         const trainer::ProgressFn progress = [opt](const std::string& line) {
           if (!opt->quiet) std::cerr << "bmds train: " << line << "\n";
         };

@@ -14,6 +14,7 @@
 #include "bmds/trainer/convergence.hpp"
 #include "bmds/trainer/gaussian_fit.hpp"
 #include "bmds/trainer/mixture.hpp"
+#include "bmds/trainer/patterns.hpp"
 #include "bmds/trainer/random.hpp"
 #include "bmds/trainer/stability.hpp"
 #include "bmds/trainer/training_data.hpp"
@@ -185,6 +186,25 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
   if (params.restarts < 1) throw TrainingError("--restarts must be at least 1");
   const PreprocessedDemos pre = preprocess(demos, params);
   const AlignedDemos aligned = align(pre, params.num_samples);
+  // One chain of Gaussians represents one pattern: refuse demos that follow several.
+  const auto groups = pattern_groups(direction_similarity(aligned), params.pattern_similarity);
+  if (groups.size() > 1) {
+    std::ostringstream os;
+    os << "the demonstrations follow " << groups.size()
+       << " different patterns (velocity directions at the same normalized time disagree; "
+          "mean cosine below "
+       << params.pattern_similarity << " between groups):";
+    for (const auto& g : groups) {
+      os << " {";
+      for (size_t i = 0; i < g.size(); ++i) os << (i ? "," : "") << g[i] + 1;
+      os << "}";
+    }
+    os << ". Binary Merging learns one time-indexed chain of Gaussians, i.e. one pattern: train "
+          "each group on its own with --demos (e.g. --demos ";
+    for (size_t i = 0; i < groups.front().size(); ++i) os << (i ? "," : "") << groups.front()[i] + 1;
+    os << ")";
+    throw TrainingError(os.str());
+  }
   Trainer trainer(pre, aligned, params, progress);
   TrainingResult out;
   out.warnings = pre.warnings;
