@@ -541,6 +541,8 @@ TEST_CASE("load_csv: row errors name the line and the column") {
   require_input_error([&] { csv(partial); }, partial, 3, "x1", "not a number: '1.5x'");
   const std::string blank = file("blank.csv", "a,0,,2\n");
   require_input_error([&] { csv(blank); }, blank, 3, "x1", "not a number: ''");
+  const std::string huge = file("huge.csv", "a,0,1,1e400\n");
+  require_input_error([&] { csv(huge); }, huge, 3, "x2", "out of the range of double: '1e400'");
   const std::string nan = file("nan.csv", "a,0,1,2\na,1,1,NaN\n");
   require_input_error([&] { csv(nan); }, nan, 4, "x2", "NaN");
   const std::string inf = file("inf.csv", "a,0,1,2\na,1,-inf,2\n");

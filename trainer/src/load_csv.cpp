@@ -43,13 +43,15 @@ std::vector<std::string_view> split_fields(std::string_view line) {
 }
 
 // A decimal number, the whole field (locale-independent; "+1.5", "1e-3", "nan", "inf" parse).
-std::optional<double> parse_number(std::string_view text) {
+// `out_of_range` (optional) tells a well-formed number beyond the range of double apart.
+std::optional<double> parse_number(std::string_view text, bool* out_of_range = nullptr) {
   if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') {
     text.remove_prefix(1);
   }
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (out_of_range != nullptr) *out_of_range = ec == std::errc::result_out_of_range && ptr == end;
   if (ec != std::errc() || ptr != end || text.empty()) return std::nullopt;
   return value;
 }
@@ -207,7 +209,11 @@ class CsvReader {
   }
 
   double value(std::string_view field, int line_no, const std::string& column) const {
-    const auto parsed = parse_number(field);
+    bool out_of_range = false;
+    const auto parsed = parse_number(field, &out_of_range);
+    if (out_of_range) {
+      fail(line_no, column, "number out of the range of double: '" + std::string(field) + "'");
+    }
     if (!parsed) fail(line_no, column, "not a number: '" + std::string(field) + "'");
     if (!std::isfinite(*parsed)) {
       fail(line_no, column, std::string(std::isnan(*parsed) ? "NaN" : "Inf") + " is not allowed");
