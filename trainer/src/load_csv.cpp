@@ -194,7 +194,7 @@ class CsvReader {
     if (layout.t_col < 0) {
       if (!options_.dt) {
         fail(line_no, "t",
-             "missing: no time column 't' and no sample period given (LoadOptions::dt, --dt)");
+             "missing: no time column 't' and no sample period given (bmds train --dt)");
       }
       if (!(std::isfinite(*options_.dt) && *options_.dt > 0.0)) {
         fail(0, "dt",
