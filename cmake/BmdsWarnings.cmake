@@ -4,7 +4,10 @@ add_library(bmds::warnings ALIAS bmds_warnings)
 target_compile_options(bmds_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
-  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+  -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  # GCC 12 at -O3 flags the unused tail of Eigen's fixed-capacity dynamic vectors as
+  # "maybe uninitialized" (loops run to the runtime dimension): a known false positive.
+  -Wno-maybe-uninitialized)
 if(BMDS_WERROR)
   target_compile_options(bmds_warnings INTERFACE -Werror)
 endif()

@@ -23,3 +23,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
   LIBS bmds::trainer PkgConfig::MATIO)
+
+bmds_add_test(test_trainer_steps SOURCES test_trainer_steps.cpp LIBS bmds::trainer)
+bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::trainer)
+target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
+target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,6 +14,12 @@ Eigen::MatrixXd training_points(const AlignedDemos& data) {
   return points;
 }
 
+double error_term(const Eigen::VectorXd& xd, const Eigen::VectorXd& f, const TrainParameters& p) {
+  const double norms = xd.norm() * f.norm() + p.eps;
+  const double direction = 1.0 - xd.dot(f) / norms;
+  return p.r * direction * direction + p.q * (xd - f).squaredNorm() / norms;
+}
+
 Accuracy accuracy(const Mixture& model, const AlignedDemos& data, DensityTable& training,
                   const TrainParameters& params) {
   const auto columns = training.columns(model.gaussians, model.packed);
@@ -28,10 +34,7 @@ Accuracy accuracy(const Mixture& model, const AlignedDemos& data, DensityTable& 
       gather(columns, p, log_n.data());
       const auto ev = evaluate_with_log_densities(view, training.points().col(p).data(), log_n.data());
       const Eigen::VectorXd xd = data.vel[static_cast<size_t>(t)].col(i);
-      const Eigen::VectorXd f = ev.velocity;
-      const double norms = xd.norm() * f.norm() + params.eps;
-      const double direction = 1.0 - xd.dot(f) / norms;
-      const double term = params.r * direction * direction + params.q * (xd - f).squaredNorm() / norms;
+      const double term = error_term(xd, ev.velocity, params);
       sum_sqrt += std::sqrt(term);
       sum_terms += term;
       ++count;

@@ -15,6 +15,9 @@ struct Accuracy {
   double gated(const TrainParameters& p) const { return p.literal_error_gate ? literal : mean_sqrt; }
 };
 
+/// One term of Eq. 3: r (1 - xd.f / (|xd||f| + eps))^2 + q |xd - f|^2 / (|xd||f| + eps).
+double error_term(const Eigen::VectorXd& xd, const Eigen::VectorXd& f, const TrainParameters& p);
+
 /// term = r (1 - xd.f / (|xd||f| + eps))^2 + q |xd - f|^2 / (|xd||f| + eps), with f of Eq. 10,
 /// over every demo's aligned samples except the target one. `training` holds the aligned
 /// samples in the order of training_points().

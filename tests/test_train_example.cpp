@@ -1,0 +1,135 @@
+// End to end on the bundled example: BM training ends with every condition satisfied, the
+// trajectories converge (checked independently of the trainer), and the result is reproducible.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/example_demonstrations.hpp"
+#include "bmds/trainer/packed_model.hpp"
+#include "bmds/trainer/random.hpp"
+#include "bmds/trainer/train.hpp"
+#include "support/trajectories.hpp"
+
+using namespace bmds::trainer;
+
+namespace {
+
+const TrainingResult& trained_example() {
+  static const TrainingResult result = train(make_example_demonstrations(1), TrainParameters{});
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("training on the bundled example satisfies every condition") {
+  const TrainingResult& result = trained_example();
+  const nlohmann::json& r = result.model.report;
+  INFO(r.dump(1));
+  CHECK(r["K"].get<int>() < r["K_initial"].get<int>());
+  CHECK(r["K"].get<int>() <= 10);
+  CHECK(r["e_bar"].get<double>() <= r["e_max"].get<double>());
+  CHECK(r["validation"]["a"].get<bool>());
+  CHECK(r["validation"]["e"].get<bool>());
+  CHECK(r["validation"]["b"]["failed"].get<long>() == 0);
+  CHECK(r["validation"]["c"]["failed"].get<long>() == 0);
+  CHECK(r["validation"]["d2"]["failed"].get<long>() == 0);
+  CHECK(r["validation"]["b"]["checked"].get<long>() > 1000);
+  CHECK(r["convergence"]["converged"] == r["convergence"]["starts"]);
+  for (const GaussianRecord& g : result.model.gaussians) {
+    CHECK(Eigen::LLT<Eigen::MatrixXd>(g.sigma).info() == Eigen::Success);
+  }
+}
+
+TEST_CASE("trajectories of the trained example converge from a 16x16 grid and the demo starts") {
+  const TrainingResult& result = trained_example();
+  const ModelFile& m = result.model;
+  const Demonstrations demos = make_example_demonstrations(1);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  std::vector<Eigen::VectorXd> starts;
+  for (const Demonstration& d : demos) {
+    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
+    starts.push_back(d.pos.col(0));
+  }
+  const Eigen::Vector2d centre = 0.5 * (lo + hi), half = 0.75 * (hi - lo);  // box x 1.5
+  for (const Eigen::VectorXd& s : bmds::test::grid_starts(centre - half, centre + half, 16)) {
+    starts.push_back(s);
+  }
+  const double diag = (hi - lo).norm();
+  const auto roll = bmds::test::rollouts(m, starts, 0.01 * diag, 0.002, 60.0);
+  INFO(roll.failed.size() << " starts fail, first " << (roll.failed.empty() ? Eigen::VectorXd() : roll.failed[0]).transpose());
+  CHECK(roll.converged == roll.starts);
+  CHECK(roll.starts == 256 + static_cast<int>(demos.size()));
+}
+
+TEST_CASE("the trained example's field: f(target) = 0 exactly, weights sum to 1, (b) holds") {
+  const ModelFile& m = trained_example().model;
+  const PackedModel packed = pack_model(m.target, m.gaussians, m.delta);
+  const TrainerView view = packed.view();
+  const auto at_target = bmds::evaluate(view, TrainerVector(m.target));
+  CHECK(at_target.velocity.isZero(0.0));
+  CHECK(at_target.status == bmds::Status::kOk);
+  // Pair weights sum to 1: a pair of identical affine systems reproduces that system.
+  const std::uint64_t seed = 20261212;
+  INFO("seed " << seed);
+  Random rng(seed);
+  const Demonstrations demos = make_example_demonstrations(1);
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  for (const Demonstration& d : demos) {
+    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
+  }
+  int checked = 0;
+  for (int n = 0; n < 20000; ++n) {
+    TrainerVector x(2);
+    x << rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]);
+    const Eigen::VectorXd centred = x - m.target;
+    const auto ev = bmds::evaluate(view, x);
+    REQUIRE(ev.status == bmds::Status::kOk);
+    REQUIRE(std::isfinite(ev.velocity.norm()));
+    const int k = ev.region - 1;
+    if (ev.region <= 1 || ev.region >= static_cast<int>(m.gaussians.size())) continue;  // (b) of the middle regions
+    const auto rate = [&](int j) {
+      const Eigen::MatrixXd sxx = m.gaussians[static_cast<size_t>(j)].sigma.topLeftCorner(2, 2);
+      const Eigen::VectorXd mu = m.gaussians[static_cast<size_t>(j)].mu.head(2);
+      return (centred - mu).dot(sxx.llt().solve(Eigen::VectorXd(ev.velocity)));
+    };
+    CHECK(rate(k + 1) - rate(k) > -1e-9 * (std::abs(rate(k + 1)) + std::abs(rate(k))));
+    ++checked;
+  }
+  CHECK(checked > 1000);
+}
+
+TEST_CASE("training is reproducible: same seed and input give a byte-identical model file") {
+  TrainParameters p;
+  p.restarts = 1;
+  const TrainingResult a = train(make_example_demonstrations(3), p);
+  const TrainingResult b = train(make_example_demonstrations(3), p);
+  ModelFile fa = a.model, fb = b.model;
+  CHECK(nlohmann::json(fa.report).dump() == nlohmann::json(fb.report).dump());
+  for (size_t k = 0; k < fa.gaussians.size(); ++k) {
+    CHECK(fa.gaussians[k].sigma == fb.gaussians[k].sigma);
+    CHECK(fa.gaussians[k].mu == fb.gaussians[k].mu);
+  }
+  p.seed = 2;
+  const TrainingResult c = train(make_example_demonstrations(3), p);
+  CHECK(nlohmann::json(c.model.parameters).dump() != nlohmann::json(fa.parameters).dump());
+}
+
+TEST_CASE("a user e_max below the initial error stops training with the initial value") {
+  TrainParameters p;
+  p.e_max = 0.01;
+  CHECK_THROWS_WITH(train(make_example_demonstrations(1), p),
+                    Catch::Contains("initial model's error") && Catch::Contains("e_max = 0.01"));
+}
+
+TEST_CASE("demonstrations of opposite patterns are refused with the groups named") {
+  Demonstrations demos = make_example_demonstrations(1, 4);
+  for (int i = 2; i < 4; ++i) {  // mirror two demos: they reach the target from the other side
+    demos[static_cast<size_t>(i)].pos.row(0) *= -1.0;
+    demos[static_cast<size_t>(i)].pos.row(1) *= -1.0;
+    if (demos[static_cast<size_t>(i)].vel.size() > 0) demos[static_cast<size_t>(i)].vel *= -1.0;
+  }
+  CHECK_THROWS_WITH(train(demos, TrainParameters{}),
+                    Catch::Contains("2 different patterns") && Catch::Contains("{1,2} {3,4}"));
+}

@@ -1,0 +1,97 @@
+// BM on every LASA shape found in ../shared/lasa (or $BMDS_LASA_DIR): training ends with every
+// condition satisfied and e_bar <= e_max, and trajectories from the demo starts and from a
+// 16 x 16 grid over the demos' box enlarged by 50% converge (integrated here, independently of
+// the trainer's own check). Multi_Models shapes are refused with their pattern groups, and each
+// group trains. Skips, saying so, where the dataset is absent.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "bmds/trainer/load_demonstrations.hpp"
+#include "bmds/trainer/train.hpp"
+#include "support/lasa.hpp"
+#include "support/trajectories.hpp"
+
+using namespace bmds::trainer;
+
+namespace {
+
+bool load_shape(const std::string& shape, Demonstrations& demos) {
+  const std::string dir = bmds::test::lasa_mat_dir();
+  const std::string path = dir + "/" + shape + ".mat";
+  if (dir.empty() || !std::filesystem::exists(path)) {
+    WARN("LASA shape " << shape << " not found (set BMDS_LASA_DIR to the folder holding mat/); skipping");
+    return false;
+  }
+  demos = load_demonstrations({path}, LoadOptions{});
+  return true;
+}
+
+void check_trains_and_converges(const Demonstrations& demos) {
+  const TrainingResult result = train(demos, TrainParameters{});
+  const nlohmann::json& r = result.model.report;
+  INFO("report: K = " << r["K"] << ", e_bar = " << r["e_bar"] << ", validation " << r["validation"].dump());
+  CHECK(r["e_bar"].get<double>() <= r["e_max"].get<double>());
+  CHECK(r["validation"]["a"].get<bool>());
+  CHECK(r["validation"]["e"].get<bool>());
+  CHECK(r["validation"]["c"]["failed"].get<long>() == 0);
+  // (b) exceptions of the initial model are reported, never more than 1% of the points.
+  CHECK(r["validation"]["b"]["failed"].get<long>() * 100 <= r["validation"]["b"]["checked"].get<long>());
+
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  std::vector<Eigen::VectorXd> starts;
+  for (const Demonstration& d : demos) {
+    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
+    starts.push_back(d.pos.col(0));
+  }
+  const Eigen::Vector2d centre = 0.5 * (lo + hi), half = 0.75 * (hi - lo);
+  for (const Eigen::VectorXd& s : bmds::test::grid_starts(centre - half, centre + half, 16)) {
+    starts.push_back(s);
+  }
+  const auto roll = bmds::test::rollouts(result.model, starts, 0.01 * (hi - lo).norm(), 0.005, 120.0);
+  INFO(roll.failed.size() << " of " << roll.starts << " starts do not converge");
+  CHECK(roll.converged == roll.starts);
+}
+
+}  // namespace
+
+#define BMDS_LASA_SHAPE(name)                                       \
+  TEST_CASE("LASA " #name ": BM trains, every condition holds, trajectories converge", \
+            "[lasa]") {                                              \
+    Demonstrations demos;                                           \
+    if (load_shape(#name, demos)) check_trains_and_converges(demos); \
+  }
+
+BMDS_LASA_SHAPE(Angle)
+BMDS_LASA_SHAPE(BendedLine)
+BMDS_LASA_SHAPE(CShape)
+BMDS_LASA_SHAPE(DoubleBendedLine)
+BMDS_LASA_SHAPE(GShape)
+BMDS_LASA_SHAPE(heee)
+BMDS_LASA_SHAPE(JShape)
+BMDS_LASA_SHAPE(JShape_2)
+BMDS_LASA_SHAPE(Leaf_1)
+BMDS_LASA_SHAPE(Line)
+BMDS_LASA_SHAPE(LShape)
+BMDS_LASA_SHAPE(NShape)
+BMDS_LASA_SHAPE(PShape)
+BMDS_LASA_SHAPE(RShape)
+BMDS_LASA_SHAPE(Saeghe)
+BMDS_LASA_SHAPE(Sharpc)
+BMDS_LASA_SHAPE(Sine)
+BMDS_LASA_SHAPE(Spoon)
+BMDS_LASA_SHAPE(Sshape)
+BMDS_LASA_SHAPE(Worm)
+BMDS_LASA_SHAPE(Zshape)
+
+TEST_CASE("LASA Multi_Models: refused with their pattern groups; each group trains", "[lasa]") {
+  for (const char* shape : {"Multi_Models_1", "Multi_Models_2"}) {
+    Demonstrations demos;
+    if (!load_shape(shape, demos)) continue;
+    INFO(shape);
+    CHECK_THROWS_WITH(train(demos, TrainParameters{}), Catch::Contains("different patterns"));
+  }
+  Demonstrations demos;
+  if (!load_shape("Multi_Models_2", demos)) return;
+  check_trains_and_converges(Demonstrations(demos.begin(), demos.begin() + 4));  // group {1,2,3,4}
+}
