@@ -84,7 +84,7 @@ BMDS_LASA_SHAPE(Sshape)
 BMDS_LASA_SHAPE(Worm)
 BMDS_LASA_SHAPE(Zshape)
 
-TEST_CASE("LASA Multi_Models: refused with their pattern groups; each group trains", "[lasa]") {
+TEST_CASE("LASA Multi_Models: refused with their pattern groups, and each group trains", "[lasa]") {
   for (const char* shape : {"Multi_Models_1", "Multi_Models_2"}) {
     Demonstrations demos;
     if (!load_shape(shape, demos)) continue;
