@@ -69,9 +69,9 @@ double log_p_and_gradient(const TrainerView& view, const Vec& x, double* log_n, 
   gradient.setZero(d);
   double diff[kMaxDim], y[kMaxDim];
   for (int k = 0; k < num_k; ++k) {
+    if (log_n[k] - top < -40.0) continue;  // weight < 4e-18 of the nearest: no visible change
     const double h = std::exp(log_n[k] - top);
     sum += h;
-    if (h < 1e-300) continue;
     for (int i = 0; i < d; ++i) diff[i] = x[i] - view.mu_x[k * d + i];
     apply_inv_chol(view, k, diff, y);
     const double* w = view.inv_chol + k * d * d;
@@ -101,7 +101,9 @@ StabilityChecker::StabilityChecker(CheckSet set, const TrainParameters& params, 
     : set_(std::move(set)), table_(set_.points), params_(params), diag_(diag), v_max_(v_max) {}
 
 StabilityResult StabilityChecker::check_core(const Mixture& model, const std::vector<int>& planes,
-                                             bool stop_at_failure, long b_budget) {
+                                             bool stop_at_failure, long b_budget,
+                                             const MeshVerdicts* previous, const MergeScope* scope,
+                                             MeshVerdicts* out) {
   StabilityResult result;
   const TrainerView view = model.view();
   const int d = view.dim;
@@ -137,11 +139,34 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   // (b) on the check points inside D.
   const auto columns = table_.columns(model.gaussians, model.packed);
   const double tiny = 1e-12 * diag_;
+  const bool incremental = previous != nullptr && scope != nullptr;
+  if (out) {
+    out->nearest_id.assign(static_cast<size_t>(table_.size()), -1);
+    out->inside.assign(static_cast<size_t>(table_.size()), 0);
+    out->failed.assign(static_cast<size_t>(table_.size()), 0);
+  }
+  long kept_failures = incremental ? previous->failed_count : 0;  // of points not re-evaluated
   for (Eigen::Index p = 0; p < table_.size(); ++p) {
+    const size_t at = static_cast<size_t>(p);
     gather(columns, p, log_n.data());
+    const int nearest = nearest_gaussian(log_n.data(), num_k);
+    const int id = model.gaussians[static_cast<size_t>(nearest)].first_sample;
+    const bool inside = in_domain(view, log_n.data(), nearest);
+    if (out) {
+      out->nearest_id[at] = id;
+      out->inside[at] = inside ? 1 : 0;
+    }
+    if (incremental) {
+      if (id == previous->nearest_id[at] && (nearest < scope->lo || nearest > scope->hi) &&
+          inside == (previous->inside[at] != 0)) {
+        if (out) out->failed[at] = previous->failed[at];
+        continue;  // same nearest Gaussian, same pair, same side of D's edge: the verdict stands
+      }
+      kept_failures -= previous->failed[at];
+    }
+    if (!inside) continue;
     const Vec x = table_.points().col(p);
     const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
-    if (!ev.in_domain) continue;
     const Vec& f = ev.velocity;
     const int region = ev.region - 1;
     const long failed_before = result.b.failed;
@@ -159,6 +184,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
       relative = tally(result.b, next - here, s_next + s_here);
     }
     if (result.b.failed > failed_before) {
+      if (out) out->failed[at] = 1;
       result.b_worst = std::min(result.b_worst, relative);
       if (result.first_failure.empty()) {
         std::ostringstream os;
@@ -166,9 +192,14 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
            << f.transpose() << ")";
         result.first_failure = os.str();
       }
-      if (stop_at_failure && result.b.failed > b_budget) return result;
+      if (stop_at_failure && result.b.failed + kept_failures > b_budget) {
+        result.b.failed += kept_failures;
+        return result;
+      }
     }
   }
+  result.b.failed += kept_failures;
+  if (out) out->failed_count = result.b.failed;
 
   // (c) on the hyperplanes: points drawn from N(mu_x^k, Sxx^k), projected onto Phi^k; seeded by
   // the Gaussian's sample range so that an unchanged Gaussian is checked on the same points.
@@ -209,7 +240,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   return result;
 }
 
-Eigen::MatrixXd StabilityChecker::edge_seeds(const Mixture& model, int count) {
+EdgeVerdicts StabilityChecker::edge_seeds(const Mixture& model, int count) {
   const auto columns = table_.columns(model.gaussians, model.packed);
   const int num_k = model.size();
   const double log_delta = std::log(model.delta);
@@ -222,13 +253,14 @@ Eigen::MatrixXd StabilityChecker::edge_seeds(const Mixture& model, int count) {
   }
   const size_t n = std::min(gap.size(), static_cast<size_t>(count));
   std::partial_sort(gap.begin(), gap.begin() + static_cast<std::ptrdiff_t>(n), gap.end());
-  Eigen::MatrixXd seeds(table_.points().rows(), static_cast<Eigen::Index>(n));
-  for (size_t i = 0; i < n; ++i) seeds.col(static_cast<Eigen::Index>(i)) = table_.points().col(gap[i].second);
-  return seeds;
+  EdgeVerdicts edge;
+  edge.points.resize(table_.points().rows(), static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) edge.points.col(static_cast<Eigen::Index>(i)) = table_.points().col(gap[i].second);
+  return edge;
 }
 
-void StabilityChecker::check_edge(const Mixture& model, Eigen::MatrixXd& edge,
-                                  int newton_iterations, StabilityResult& result) const {
+void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
+                                  StabilityResult& result) const {
   const TrainerView view = model.view();
   const int d = view.dim;
   const int num_k = model.size();
@@ -237,8 +269,8 @@ void StabilityChecker::check_edge(const Mixture& model, Eigen::MatrixXd& edge,
   Vec gradient(d);
   result.edge_points = 0;
   result.d2 = ConditionCount{};
-  for (Eigen::Index p = 0; p < edge.cols(); ++p) {
-    Vec x = edge.col(p);
+  for (Eigen::Index p = 0; p < edge.points.cols(); ++p) {
+    Vec x = edge.points.col(p);
     bool converged = false;
     for (int it = 0; it <= newton_iterations; ++it) {
       const double g = log_p_and_gradient(view, x, log_n.data(), gradient) - log_delta;
@@ -252,7 +284,7 @@ void StabilityChecker::check_edge(const Mixture& model, Eigen::MatrixXd& edge,
       if (step.norm() > limit) step *= limit / step.norm();
       x -= step;
     }
-    edge.col(p) = x;
+    edge.points.col(p) = x;
     if (!converged || x.norm() <= 1e-12 * diag_) continue;
     ++result.edge_points;
     // Inside dynamics at the edge (as if in D) against the fallback A^1 xi outside.
@@ -264,7 +296,7 @@ void StabilityChecker::check_edge(const Mixture& model, Eigen::MatrixXd& edge,
     const double a = gradient.dot(f_in);   // < 0: f leaves D
     const double b = gradient.dot(f_out);  // > 0: A^1 xi enters D
     if (!(a < 0.0 && b > 0.0)) continue;   // no sliding here
-    const Vec sliding = (b * f_in - a * f_out) / (b - a);  // Filippov, tangent to edge
+    const Vec sliding = (b * f_in - a * f_out) / (b - a);  // Filippov, tangent to the edge
     const Vec dir = motion_direction(model, region, x);
     tally(result.d2, sliding.dot(dir), sliding.norm() * dir.norm());
   }

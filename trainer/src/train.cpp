@@ -227,8 +227,10 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
   const int sampled = params.check_points;
   StabilityChecker checker(make_check_set(initial, pre, aligned, params, params.seed, sampled),
                            params, pre.diag, pre.v_max);
-  StabilityResult initial_checks = checker.check_core(initial, {}, false);
-  Eigen::MatrixXd initial_edge = checker.edge_seeds(initial, params.edge_points);
+  MeshVerdicts initial_mesh;
+  StabilityResult initial_checks =
+      checker.check_core(initial, {}, false, 0, nullptr, nullptr, &initial_mesh);
+  EdgeVerdicts initial_edge = checker.edge_seeds(initial, params.edge_points);
   checker.check_edge(initial, initial_edge, 30, initial_checks);
   // DEVIATION (docs/interpretation.md): a few check points where the initial model already
   // violates (b) (at most 1%, at the periphery of D) are reported and may not grow in number.
@@ -277,8 +279,8 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
   // One state of a restart's merge sequence.
   struct Step {
     Mixture model;
-    Eigen::MatrixXd edge;  // the edge of D, projected for this model
-    long b_failed = 0;     // (b) exceptions on the check set
+    MeshVerdicts mesh;  // (b) on the check set, per point
+    EdgeVerdicts edge;  // the edge of D, projected for this model, and (d2) there
     std::pair<Range, Range> merged{};  // the pair whose merge produced this state
   };
   // The sampled checks are not a proof: a restart's model must also converge from every start
@@ -293,7 +295,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
   for (int restart = 0; restart < params.restarts; ++restart) {
     Random rng(Random::mix(params.seed) + static_cast<std::uint64_t>(restart));
     RestartOutcome run;
-    std::vector<Step> history{Step{initial, initial_edge, initial_checks.b.failed, {}}};
+    std::vector<Step> history{Step{initial, initial_mesh, initial_edge, {}}};
     std::set<std::pair<Range, Range>> tried;
     auto key = [&](const Mixture& m, int i) {
       const GaussianRecord& a = m.gaussians[static_cast<size_t>(i)];
@@ -311,7 +313,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
         if (untried.empty()) break;
         const int i = untried[rng.index(untried.size())];
         ++run.attempts;
-        Step next{trainer.merge(current, i), Eigen::MatrixXd(), 0, key(current, i)};
+        Step next{trainer.merge(current, i), MeshVerdicts(), EdgeVerdicts(), key(current, i)};
         const Accuracy e = trainer.error(next.model);
         bool ok = e.gated(params) <= e_max;
         if (!ok) {
@@ -319,17 +321,19 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
         } else {
           std::vector<int> planes;
           for (int k = std::max(1, i - 1); k <= std::min(next.model.size() - 1, i + 1); ++k) planes.push_back(k);
-          StabilityResult r = checker.check_core(next.model, planes, true, now.b_failed);
-          if (!r.core_passed(now.b_failed)) {
+          const MergeScope scope{std::max(0, i - 1), std::min(next.model.size() - 1, i + 1)};
+          const long budget = now.mesh.failed_count;
+          StabilityResult r =
+              checker.check_core(next.model, planes, true, budget, &now.mesh, &scope, &next.mesh);
+          if (!r.core_passed(budget)) {
             ok = false;
             if (!r.e_holds) ++run.rejections.e;
             else if (!r.a_holds) ++run.rejections.a;
-            else if (r.b.failed > now.b_failed) ++run.rejections.b;
+            else if (r.b.failed > budget) ++run.rejections.b;
             else ++run.rejections.c;
           } else {
             next.edge = now.edge;
             checker.check_edge(next.model, next.edge, 6, r);
-            next.b_failed = r.b.failed;
             if (r.d2.failed > allowed_d2) {
               ok = false;
               ++run.rejections.d2;
@@ -359,7 +363,12 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
       tried.insert(history[good + 1].merged);
       run.backtracked += static_cast<int>(history.size() - 1 - good);
       history.resize(good + 1);
-      if (round + 1 == kMaxBacktracks || !acceptable(history.back().model, run.convergence)) break;
+      // The search assumes that a state fails when an earlier one does; if not, walk back.
+      while (!acceptable(history.back().model, run.convergence) && history.size() > 1) {
+        history.pop_back();
+        ++run.backtracked;
+      }
+      if (round + 1 == kMaxBacktracks) break;
     }
     run.model = history.back().model;
     run.error = trainer.error(run.model);
@@ -395,7 +404,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
                                             params.validation_points, true),
                              params, pre.diag, pre.v_max);
   StabilityResult validation = validator.check_core(final_model, {}, false);
-  Eigen::MatrixXd final_edge = validator.edge_seeds(final_model, params.edge_points);
+  EdgeVerdicts final_edge = validator.edge_seeds(final_model, params.edge_points);
   validator.check_edge(final_model, final_edge, 30, validation);
   if (validation.b.failed > 0) {
     out.warnings.push_back(std::to_string(validation.b.failed) + " of " +

@@ -119,6 +119,7 @@ inline bool in_domain(const View& model, const typename View::Scalar* log_n,
   const Scalar excess = model.log_delta_k - log_max;
   if (excess <= Scalar(0)) return true;
   const Scalar needed = portable_exp(excess);
+  if (needed > static_cast<Scalar>(model.num_gaussians)) return false;  // the sum is at most K
   Scalar sum = 0;
   for (int k = 0; k < model.num_gaussians; ++k) {
     const Scalar gap = log_n[k] - log_max;

@@ -39,6 +39,29 @@ struct StabilityResult {
   }
 };
 
+/// Per check point: the nearest Gaussian (by its first sample, a stable identity) and whether
+/// (b) failed there, so that a merge re-checks only the points its change can affect.
+struct MeshVerdicts {
+  std::vector<int> nearest_id;
+  std::vector<unsigned char> inside;  ///< in D
+  std::vector<unsigned char> failed;
+  long failed_count = 0;
+};
+
+/// The edge of D for (d2): the points, projected onto p = delta for the last model checked.
+struct EdgeVerdicts {
+  Eigen::MatrixXd points;  ///< d x E, target-centred
+};
+
+/// What a merge changed: the Gaussians (0-based, in the new model) whose subregions involve the
+/// merged one, [lo, hi]. Points whose nearest Gaussian lies outside, did not change, and whose
+/// membership of D did not change keep their verdicts ("a merge's checks cover the subregions
+/// it changes").
+struct MergeScope {
+  int lo = 0;
+  int hi = 0;
+};
+
 class StabilityChecker {
  public:
   StabilityChecker(CheckSet set, const TrainParameters& params, double diag, double v_max);
@@ -48,17 +71,22 @@ class StabilityChecker {
   /// (a), (e), (b) on every check point and (c) on the hyperplanes of the Gaussians listed in
   /// `planes` (0-based; every plane when empty). With `stop_at_failure`, stops at the first
   /// failure of (a), (c), (e) or once (b) fails at more than `b_budget` points.
+  /// With `previous` and `scope`, only the points the merge can affect are re-evaluated (the
+  /// counts of `b` then cover those points, except `b.failed`, which is the total); `out`
+  /// receives the verdicts of every point.
   StabilityResult check_core(const Mixture& model, const std::vector<int>& planes,
-                             bool stop_at_failure, long b_budget = 0);
+                             bool stop_at_failure, long b_budget = 0,
+                             const MeshVerdicts* previous = nullptr,
+                             const MergeScope* scope = nullptr, MeshVerdicts* out = nullptr);
 
-  /// (d2) on the edge of D: Newton-projects `edge` (d x E, updated in place, warm start) onto
-  /// p = delta of `model` and checks the Filippov sliding velocity where f points out of D and
-  /// A^1 xi points in.
-  void check_edge(const Mixture& model, Eigen::MatrixXd& edge, int newton_iterations,
+  /// (d2) on the edge of D: Newton-projects every edge point (warm start) onto p = delta of
+  /// `model` and checks the Filippov sliding velocity where f points out of D and A^1 xi points
+  /// in. Always the whole edge: a merge moves D's edge far from the merged Gaussians too.
+  void check_edge(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
                   StabilityResult& result) const;
 
   /// Starting points for the edge: the check points nearest to p = delta of `model`.
-  Eigen::MatrixXd edge_seeds(const Mixture& model, int count);
+  EdgeVerdicts edge_seeds(const Mixture& model, int count);
 
  private:
   CheckSet set_;
