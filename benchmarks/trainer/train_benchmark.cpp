@@ -1,0 +1,90 @@
+// Trains BM on every LASA shape of a folder and prints a Markdown table: K, both e_bar forms,
+// training seconds (wall, one core), merge attempts, validation counts, convergence.
+//
+//   bmds_train_benchmark [LASA_MAT_DIR] [--restarts R] [--samples T] [--seed S]
+//
+// The folder defaults to $BMDS_LASA_DIR/mat, else ../shared/lasa/mat. Shapes that hold several
+// patterns (Multi_Models_*) are reported as refused.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bmds/trainer/load_demonstrations.hpp"
+#include "bmds/trainer/train.hpp"
+
+namespace fs = std::filesystem;
+using namespace bmds::trainer;
+
+int main(int argc, char** argv) {
+  std::string dir;
+  TrainParameters params;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--restarts" && i + 1 < argc) {
+      params.restarts = std::atoi(argv[++i]);
+    } else if (arg == "--samples" && i + 1 < argc) {
+      params.num_samples = std::atoi(argv[++i]);
+    } else if (arg == "--seed" && i + 1 < argc) {
+      params.seed = std::strtoull(argv[++i], nullptr, 10);
+    } else {
+      dir = arg;
+    }
+  }
+  if (dir.empty()) {
+    const char* env = std::getenv("BMDS_LASA_DIR");
+    dir = env != nullptr ? std::string(env) + "/mat" : std::string("../shared/lasa/mat");
+  }
+  if (!fs::is_directory(dir)) {
+    std::fprintf(stderr, "LASA folder %s not found (give it as the first argument)\n", dir.c_str());
+    return 2;
+  }
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ".mat") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  std::printf("restarts %d, T %d, seed %llu\n\n", params.restarts, params.num_samples,
+              static_cast<unsigned long long>(params.seed));
+  std::printf("| shape | K | e_bar | e_bar literal | e_max | seconds | attempts | accepted | "
+              "validation (b) / (c) / (d2) failed | converged |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  double sum_k = 0.0, sum_e = 0.0, sum_s = 0.0, max_s = 0.0;
+  int trained = 0;
+  for (const fs::path& file : files) {
+    const std::string shape = file.stem().string();
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      const Demonstrations demos = load_demonstrations({file.string()}, LoadOptions{});
+      const TrainingResult result = train(demos, params);
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const nlohmann::json& r = result.model.report;
+      const nlohmann::json& v = r["validation"];
+      std::printf("| %s | %d | %.4f | %.4f | %.4f | %.2f | %ld | %ld | %ld / %ld / %ld | %d/%d |\n",
+                  shape.c_str(), r["K"].get<int>(), r["e_bar"].get<double>(),
+                  r["e_bar_literal"].get<double>(), r["e_max"].get<double>(), seconds,
+                  r["merge_attempts"].get<long>(), r["merges_accepted"].get<long>(),
+                  v["b"]["failed"].get<long>(), v["c"]["failed"].get<long>(),
+                  v["d2"]["failed"].get<long>(), r["convergence"]["converged"].get<int>(),
+                  r["convergence"]["starts"].get<int>());
+      sum_k += r["K"].get<int>();
+      sum_e += r["e_bar"].get<double>();
+      sum_s += seconds;
+      max_s = std::max(max_s, seconds);
+      ++trained;
+    } catch (const std::exception& e) {
+      std::string why = e.what();
+      if (why.size() > 90) why = why.substr(0, 90) + "...";
+      std::printf("| %s | refused: %s | | | | | | | | |\n", shape.c_str(), why.c_str());
+    }
+    std::fflush(stdout);
+  }
+  if (trained > 0) {
+    std::printf("\n%d shapes trained: mean K %.2f, mean e_bar %.4f, mean %.2f s, max %.2f s per shape\n",
+                trained, sum_k / trained, sum_e / trained, sum_s / trained, max_s);
+  }
+  return 0;
+}
