@@ -98,6 +98,7 @@ void add_train_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--restarts,-R", p.restarts, "Random merge orders tried; the fewest Gaussians win")->capture_default_str();
   cmd->add_option("--seed", p.seed, "Seed of the merge order and the check set")->capture_default_str();
   cmd->add_option("--e-max", opt->e_max, "Absolute accuracy bound (default max(0.2, 1.15 x initial e_bar))");
+  cmd->add_flag("--retry-changed", p.context_keys, "Retry a rejected pair once a neighbour of it has merged");
   cmd->add_flag("--literal-error", p.literal_error_gate, "Gate on the literal Eq. 3 form (sqrt of the mean)");
   cmd->add_option("--alpha", p.alpha, "Domain D: delta = alpha x min p over training points")->capture_default_str();
   cmd->add_option("--rho-x", p.rho_x, "Sxx regularization (x L) when N > d")->capture_default_str();

@@ -281,7 +281,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
     Mixture model;
     MeshVerdicts mesh;  // (b) on the check set, per point
     EdgeVerdicts edge;  // the edge of D, projected for this model, and (d2) there
-    std::pair<Range, Range> merged{};  // the pair whose merge produced this state
+    std::vector<int> merged;  // key of the pair whose merge produced this state
   };
   // The sampled checks are not a proof: a restart's model must also converge from every start
   // and pass (a), (b), (c), (e) on a second, denser check set (the acceptance set).
@@ -296,11 +296,18 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& params,
     Random rng(Random::mix(params.seed) + static_cast<std::uint64_t>(restart));
     RestartOutcome run;
     std::vector<Step> history{Step{initial, initial_mesh, initial_edge, {}}};
-    std::set<std::pair<Range, Range>> tried;
+    // A tried pair is identified by its two sample ranges and, when context_keys, by its
+    // neighbours' too: the checks of a merge depend on the pairs it forms with them.
+    std::set<std::vector<int>> tried;
     auto key = [&](const Mixture& m, int i) {
-      const GaussianRecord& a = m.gaussians[static_cast<size_t>(i)];
-      const GaussianRecord& b = m.gaussians[static_cast<size_t>(i) + 1];
-      return std::make_pair(Range{a.first_sample, a.last_sample}, Range{b.first_sample, b.last_sample});
+      std::vector<int> k;
+      const int lo = params.context_keys ? std::max(0, i - 1) : i;
+      const int hi = params.context_keys ? std::min(m.size() - 1, i + 2) : i + 1;
+      for (int j = lo; j <= hi; ++j) {
+        k.push_back(m.gaussians[static_cast<size_t>(j)].first_sample);
+        k.push_back(m.gaussians[static_cast<size_t>(j)].last_sample);
+      }
+      return k;
     };
     for (int round = 0;; ++round) {
       for (;;) {  // Algorithm 1: random untried adjacent pairs until none is left

@@ -41,6 +41,7 @@ struct TrainParameters {
   // Merging (Algorithm 1).
   std::uint64_t seed = 1;
   int restarts = 3;
+  bool context_keys = false;  ///< a rejected pair becomes untried again when a neighbour changes
   int threads = 1;  ///< reserved; training is single-threaded and deterministic
 };
 
