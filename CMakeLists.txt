@@ -15,11 +15,13 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(BmdsWarnings)
+include(BmdsModel)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(runtime)
 add_subdirectory(trainer)
+add_subdirectory(codegen)
 add_subdirectory(apps)
 
 if(BMDS_BUILD_TESTS)

@@ -29,3 +29,29 @@ bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::train
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::trainer)
+
+# Hand-made fixture models (tests/support): independent of the trainer.
+add_library(bmds_test_fixtures STATIC support/fixture_models.cpp)
+target_include_directories(bmds_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bmds_test_fixtures PUBLIC bmds::trainer PRIVATE bmds::warnings)
+add_executable(make_fixture_model support/make_fixture_model.cpp)
+target_link_libraries(make_fixture_model PRIVATE bmds_test_fixtures bmds::warnings)
+
+# Code generator and runtime (issue 3). The golden headers under golden/ are the generator's
+# committed output; test_codegen_drift regenerates them and byte-compares.
+set(BMDS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(BMDS_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+function(bmds_add_runtime_test name)
+  bmds_add_test(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${BMDS_GOLDEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BMDS_TEST_DATA_DIR="${BMDS_TEST_DATA_DIR}"
+                                             BMDS_GOLDEN_DIR="${BMDS_GOLDEN_DIR}")
+  # GCC 12 at -O3 reports false null dereferences inside Eigen's dynamic-size products, which
+  # the oracle uses on purpose; our own code is clean of them (runtime/ and codegen/ keep it on).
+  # (a source property: it must come after bmds::warnings on the command line)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  set_source_files_properties(${ARG_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endfunction()
+bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
+  LIBS bmds::trainer bmds::runtime bmds::deterministic)

@@ -3,7 +3,8 @@ find_package(CLI11 REQUIRED)
 add_executable(bmds
   commands.cpp
   main.cpp
+  codegen_command.cpp
   example_command.cpp
   train_command.cpp
 )
-target_link_libraries(bmds PRIVATE bmds::trainer CLI11::CLI11 bmds::warnings)
+target_link_libraries(bmds PRIVATE bmds::trainer bmds::codegen CLI11::CLI11 bmds::warnings)

@@ -4,10 +4,12 @@ namespace bmds::app {
 
 void add_train_command(CLI::App& app, Commands& commands);
 void add_example_command(CLI::App& app, Commands& commands);
+void add_codegen_command(CLI::App& app, Commands& commands);
 
 void register_commands(CLI::App& app, Commands& commands) {
   add_train_command(app, commands);
   add_example_command(app, commands);
+  add_codegen_command(app, commands);
 }
 
 }  // namespace bmds::app

@@ -1,0 +1,94 @@
+// `bmds codegen MODEL -o HEADER --name NAME --scalar double|float` (docs/codegen.md).
+#include <CLI/CLI.hpp>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "bmds/codegen/generate_header.hpp"
+#include "bmds/codegen/validate_model.hpp"
+#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/model_file.hpp"
+#include "bmds/trainer/sha256.hpp"
+#include "commands.hpp"
+
+namespace bmds::app {
+namespace {
+
+struct CodegenArgs {
+  std::string model_path;
+  std::string output_path;
+  std::string name;
+  std::string scalar = "double";
+  int check_samples = 200;
+};
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw trainer::InputError(path, 0, "", "cannot open the model file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+int run_codegen(const CodegenArgs& args) {
+  const std::string bytes = read_bytes(args.model_path);
+  const trainer::ModelFile model = trainer::read_model_file(args.model_path);
+  codegen::ValidationOptions validation;
+  validation.samples_per_gaussian = args.check_samples;
+  const auto report = codegen::validate_model(model, args.model_path, validation);
+
+  codegen::HeaderOptions options;
+  options.name = args.name;
+  options.scalar =
+      args.scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
+  options.model_sha256 = trainer::Sha256::hex(bytes);
+  std::string header;
+  try {
+    header = codegen::generate_header(model, options);
+  } catch (const std::invalid_argument& e) {
+    throw trainer::InputError(args.model_path, 0, "", e.what());
+  }
+  trainer::write_file_atomically(args.output_path, header);
+  std::cerr << "bmds codegen: " << args.output_path << ": namespace " << args.name
+            << ", d = " << model.dim << ", K = " << model.gaussians.size() << ", " << args.scalar
+            << "; checks passed (condition (b) on " << report.condition_b_points
+            << " sampled points, (c) on " << report.condition_c_points << ", "
+            << report.boundary_band_skipped << " on a boundary band skipped)\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_codegen_command(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<CodegenArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "codegen",
+      "Generate a constexpr C++17 header for a trained model (validated first: SPD "
+      "covariances, dimensions, conditions (a), (e) and sampled (b), (c) of Theorem 1)");
+  cmd->add_option("model", args->model_path, "Model file written by `bmds train` (bmds-model JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output_path, "Header to write (atomically)")->required();
+  cmd->add_option("--name", args->name,
+                  "Model name: the header's namespace (a C++ identifier, e.g. angle)")
+      ->required()
+      ->check([](const std::string& name) {
+        return codegen::is_valid_model_name(name)
+                   ? std::string()
+                   : "'" + name + "' is not a C++ identifier that can name a namespace";
+      });
+  cmd->add_option("--scalar", args->scalar,
+                  "Scalar type of the header: double, or float (rounded once from double)")
+      ->check(CLI::IsMember({"double", "float"}))
+      ->capture_default_str();
+  cmd->add_option("--check-samples", args->check_samples,
+                  "Sampled points per Gaussian for conditions (b) and (c); 0 skips them")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->callback([args, &commands] { commands.run = [args] { return run_codegen(*args); }; });
+}
+
+}  // namespace bmds::app

@@ -1,0 +1,277 @@
+#include "bmds/codegen/validate_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/packed_model.hpp"
+
+namespace bmds::codegen {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using trainer::InputError;
+
+std::string gaussian_field(int k, const std::string& key) {
+  return "gaussians[" + std::to_string(k) + "]." + key;
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+// Relative agreement of two arrays, scaled by the larger norm (and 1 for near-zero ones).
+bool close(const MatrixXd& got, const MatrixXd& want, double tolerance) {
+  const double scale = std::max({got.norm(), want.norm(), 1e-300});
+  return (got - want).norm() <= tolerance * scale;
+}
+
+// Boundary band of the sampled checks: a point whose region or D membership would flip under a
+// relative perturbation of 1e-9 of the quantities that decide them is not judged (the
+// conditions are strict inequalities between open regions; on the boundaries f may jump).
+constexpr double kBand = 1e-9;
+
+struct Sampler {
+  const trainer::ModelFile& model;
+  const trainer::TrainerView view;
+  std::mt19937_64 rng;
+  ValidationReport report;
+  int failures_b = 0, failures_c = 0;
+  std::string first_failure;
+
+  bool on_boundary(const double* x, const Evaluation<double, Eigen::Dynamic>& e) const {
+    const int num_k = view.num_gaussians;
+    double log_n[trainer::kTrainerMaxK];
+    double best = -INFINITY, second = -INFINITY;
+    int nearest = 0;
+    for (int k = 0; k < num_k; ++k) {
+      log_n[k] = log_density(view, k, x);
+      if (log_n[k] > best) {
+        second = best;
+        best = log_n[k];
+        nearest = k;
+      } else if (log_n[k] > second) {
+        second = log_n[k];
+      }
+    }
+    if (best - second <= kBand * (1.0 + std::abs(best))) return true;  // tie for nearest
+    double sum = 0;
+    for (int k = 0; k < num_k; ++k) sum += std::exp(log_n[k] - best);
+    const double log_p_k = best + std::log(sum);
+    if (std::abs(log_p_k - view.log_delta_k) <= kBand * (1.0 + std::abs(log_p_k))) return true;
+    if (nearest > 0 && e.in_domain) {
+      const int d = view.dim;
+      double along = 0, scale = 0;
+      for (int i = 0; i < d; ++i) {
+        along += view.normal[nearest * d + i] * (x[i] - view.mu_x[nearest * d + i]);
+        scale += std::abs(x[i]) + std::abs(view.mu_x[nearest * d + i]);
+      }
+      if (std::abs(along) <= kBand * scale) return true;
+    }
+    return false;
+  }
+
+  // (x - mu)^T Sxx^-1 f, through the inverse Cholesky factor: (W (x - mu)) . (W f).
+  double lyapunov_rate(int k, const double* x, const double* f) const {
+    const int d = view.dim;
+    const double* w = view.inv_chol + k * d * d;
+    double sum = 0;
+    for (int i = 0; i < d; ++i) {
+      double a = 0, b = 0;
+      for (int j = 0; j <= i; ++j) {
+        a += w[i * d + j] * (x[j] - view.mu_x[k * d + j]);
+        b += w[i * d + j] * f[j];
+      }
+      sum += a * b;
+    }
+    return sum;
+  }
+
+  void fail(char condition, const double* x, int region, double value) {
+    (condition == 'b' ? failures_b : failures_c) += 1;
+    if (!first_failure.empty()) return;
+    std::ostringstream out;
+    out << "condition (" << condition << ") of Theorem 1 fails in Omega^" << region
+        << " at xi - xi* = (";
+    for (int i = 0; i < view.dim; ++i) out << (i ? ", " : "") << x[i];
+    out << "): value " << value;
+    first_failure = out.str();
+  }
+
+  // (b): in Omega^1 xi^T f < 0; in Omega^k (1 < k < K) the rate toward G^(k+1) exceeds the
+  // rate toward G^k; in Omega^K v^K . f > 0 (the trainer's reading, docs/interpretation.md).
+  void check_b(const double* x) {
+    const int d = view.dim, num_k = view.num_gaussians;
+    const auto e = evaluate_centred(view, x);
+    if (e.status != Status::kOk || !e.in_domain) return;
+    if (on_boundary(x, e)) {
+      ++report.boundary_band_skipped;
+      return;
+    }
+    const double* f = e.velocity.data();
+    double f_norm = 0, x_norm = 0;
+    for (int i = 0; i < d; ++i) {
+      f_norm += f[i] * f[i];
+      x_norm += x[i] * x[i];
+    }
+    f_norm = std::sqrt(f_norm);
+    x_norm = std::sqrt(x_norm);
+    if (x_norm == 0.0) return;  // (a), checked exactly elsewhere
+    ++report.condition_b_points;
+    const int k = e.region - 1;
+    double value;
+    if (k == 0) {
+      value = 0;
+      for (int i = 0; i < d; ++i) value -= x[i] * f[i];
+    } else if (k == num_k - 1) {
+      value = 0;
+      for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * f[i];
+    } else {
+      value = lyapunov_rate(k + 1, x, f) - lyapunov_rate(k, x, f);
+    }
+    if (!(value > 0)) fail('b', x, e.region, value);
+  }
+
+  // (c): on Phi^k (k > 1) where G^k is the nearest Gaussian, Omega^k's flow crosses along v^k.
+  void check_c(const double* x, int k) {
+    const int d = view.dim;
+    const auto e = evaluate_centred(view, x);
+    if (e.status != Status::kOk || !e.in_domain || e.region != k + 1) return;
+    ++report.condition_c_points;
+    double value = 0;
+    for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * e.velocity[i];
+    if (!(value > 0)) fail('c', x, e.region, value);
+  }
+};
+
+}  // namespace
+
+ValidationReport validate_model(const trainer::ModelFile& model, const std::string& file,
+                                const ValidationOptions& options) {
+  const int d = model.dim;
+  const int num_k = static_cast<int>(model.gaussians.size());
+  const auto refuse = [&](const std::string& field, const std::string& problem) {
+    throw InputError(file, 0, field, problem);
+  };
+  if (d < 1 || d > kMaxDim) refuse("dim", "must be 1.." + std::to_string(kMaxDim));
+  if (num_k < 1) refuse("gaussians", "a model needs at least one Gaussian");
+  if (model.target.size() != d) refuse("target", "expected " + std::to_string(d) + " numbers");
+  if (!model.target.allFinite()) refuse("target", "not finite");
+  if (!(model.delta > 0) || !std::isfinite(model.delta)) refuse("delta", "must be > 0 and finite");
+  if (!(model.alpha > 0 && model.alpha <= 1)) refuse("alpha", "must lie in (0, 1]");
+
+  for (int k = 0; k < num_k; ++k) {
+    const auto& g = model.gaussians[static_cast<std::size_t>(k)];
+    if (g.mu.size() != 2 * d || g.sigma.rows() != 2 * d || g.sigma.cols() != 2 * d ||
+        g.A.rows() != d || g.A.cols() != d || g.B.size() != d || g.v.size() != d) {
+      refuse(gaussian_field(k, ""), "shapes disagree with dim = " + std::to_string(d));
+    }
+    if (!g.mu.allFinite() || !g.sigma.allFinite() || !g.A.allFinite() || !g.B.allFinite() ||
+        !g.v.allFinite()) {
+      refuse(gaussian_field(k, ""), "holds a NaN or an infinity");
+    }
+    if (!close(g.sigma, g.sigma.transpose(), 1e-12)) {
+      refuse(gaussian_field(k, "sigma"), "not symmetric");
+    }
+    Eigen::LLT<MatrixXd> llt_full(g.sigma);
+    if (llt_full.info() != Eigen::Success) {
+      refuse(gaussian_field(k, "sigma"), "not positive definite");
+    }
+    const MatrixXd sxx = g.sigma.topLeftCorner(d, d);
+    Eigen::LLT<MatrixXd> llt(sxx);
+    if (llt.info() != Eigen::Success) {
+      refuse(gaussian_field(k, "sigma"), "position block Sxx not positive definite");
+    }
+    if (std::abs(g.v.norm() - 1.0) > 1e-9) {
+      refuse(gaussian_field(k, "v"), "not a unit vector (|v| = " + number_text(g.v.norm()) + ")");
+    }
+    if (k > 0) {  // G^1's A and B come from its own construction (docs/interpretation.md)
+      const MatrixXd svx = g.sigma.bottomLeftCorner(d, d);
+      const MatrixXd a_from_sigma = llt.solve(svx.transpose()).transpose();
+      if (!close(g.A, a_from_sigma, 1e-8)) {
+        refuse(gaussian_field(k, "A"), "disagrees with Svx Sxx^-1 of its sigma (Eq. 7)");
+      }
+      const VectorXd b_from_mu = g.mu.tail(d) - g.A * g.mu.head(d);
+      if (!close(g.B, b_from_mu, 1e-8)) {
+        refuse(gaussian_field(k, "B"), "disagrees with mu_v - A mu_x (Eq. 7)");
+      }
+    }
+  }
+  const auto& g1 = model.gaussians.front();
+  if (!g1.mu.head(d).isZero(0.0)) {
+    refuse(gaussian_field(0, "mu"), "G^1 must sit at the target: mu_x^1 = 0 (condition (a))");
+  }
+  // (e): x^T A^1 x < 0 for x != 0, i.e. the symmetric part negative definite.
+  const MatrixXd sym = 0.5 * (g1.A + g1.A.transpose());
+  const double max_eig = Eigen::SelfAdjointEigenSolver<MatrixXd>(sym).eigenvalues().maxCoeff();
+  if (!(max_eig < 0)) {
+    refuse(gaussian_field(0, "A"),
+           "condition (e) of Theorem 1 fails: the symmetric part of A^1 "
+           "has eigenvalue " +
+               number_text(max_eig) + " >= 0");
+  }
+
+  const trainer::PackedModel packed =
+      trainer::pack_model(model.target, model.gaussians, model.delta);
+  const trainer::TrainerView view = packed.view();
+  // (a): the evaluated blend at the target vanishes (up to rounding), in Omega^1 and D.
+  {
+    const double zero[kMaxDim] = {};
+    const auto e = evaluate_centred(view, zero);
+    double scale = 0;
+    for (const auto& g : model.gaussians) scale = std::max(scale, g.B.cwiseAbs().maxCoeff());
+    if (!e.in_domain || e.region != 1) {
+      refuse("gaussians",
+             "condition (a) of Theorem 1: the target is not in Omega^1 and D "
+             "(region " +
+                 std::to_string(e.region) + ")");
+    }
+    if (!(e.velocity.cwiseAbs().maxCoeff() <= 1e-9 * std::max(scale, 1e-300))) {
+      refuse(gaussian_field(0, "B"),
+             "condition (a) of Theorem 1: f(0) = " + number_text(e.velocity.norm()) +
+                 " != 0 (B^1 must cancel G^2's bias at the target)");
+    }
+  }
+
+  Sampler sampler{model, view, std::mt19937_64(options.seed), {}, 0, 0, {}};
+  if (options.samples_per_gaussian <= 0) return sampler.report;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> radius(0.0, 2.5);
+  for (int k = 0; k < num_k; ++k) {
+    const auto& g = model.gaussians[static_cast<std::size_t>(k)];
+    const MatrixXd chol = Eigen::LLT<MatrixXd>(g.sigma.topLeftCorner(d, d)).matrixL();
+    const VectorXd mu = g.mu.head(d);
+    const MatrixXd projector = MatrixXd::Identity(d, d) - g.v * g.v.transpose();
+    for (int s = 0; s < options.samples_per_gaussian; ++s) {
+      VectorXd z(d);
+      for (int i = 0; i < d; ++i) z[i] = normal(sampler.rng);
+      const double r = radius(sampler.rng) / z.norm();
+      VectorXd offset = chol * z;
+      offset *= r;
+      const VectorXd x = mu + offset;
+      sampler.check_b(x.data());
+      if (k > 0 && s % 2 == 0) {
+        const VectorXd on_plane = mu + projector * offset;
+        sampler.check_c(on_plane.data(), k);
+      }
+    }
+  }
+  if (sampler.failures_b + sampler.failures_c > 0) {
+    refuse("gaussians", sampler.first_failure + " (" + std::to_string(sampler.failures_b) + " of " +
+                            std::to_string(sampler.report.condition_b_points) +
+                            " points fail (b), " + std::to_string(sampler.failures_c) + " of " +
+                            std::to_string(sampler.report.condition_c_points) + " fail (c); seed " +
+                            std::to_string(options.seed) + ")");
+  }
+  return sampler.report;
+}
+
+}  // namespace bmds::codegen
