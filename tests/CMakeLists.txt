@@ -55,3 +55,26 @@ function(bmds_add_runtime_test name)
 endfunction()
 bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
   LIBS bmds::trainer bmds::runtime bmds::deterministic)
+bmds_add_runtime_test(test_codegen SOURCES test_codegen.cpp LIBS bmds::codegen bmds_test_fixtures)
+bmds_add_runtime_test(test_runtime_properties SOURCES test_runtime_properties.cpp
+  LIBS bmds::runtime bmds::trainer bmds::deterministic)
+bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp
+  LIBS bmds::runtime bmds::trainer)
+
+# Plain executables (no Catch2: it needs exceptions) for the real-time build variants.
+function(bmds_add_runtime_program name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${BMDS_GOLDEN_DIR})
+  target_link_libraries(${name} PRIVATE bmds::runtime bmds::deterministic bmds::warnings)
+endfunction()
+bmds_add_runtime_program(test_no_exceptions test_no_exceptions.cpp)
+target_compile_options(test_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME runtime_without_exceptions_and_rtti COMMAND test_no_exceptions)
+bmds_add_runtime_program(test_eigen_no_malloc test_eigen_no_malloc.cpp)
+target_compile_options(test_eigen_no_malloc PRIVATE -UNDEBUG -fno-exceptions -fno-rtti)
+add_test(NAME runtime_eigen_no_malloc COMMAND test_eigen_no_malloc)
+add_test(NAME runtime_eigen_no_malloc_positive_control COMMAND test_eigen_no_malloc --allocate)
+set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
+  PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
+bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
+  LIBS bmds::runtime bmds::trainer bmds::deterministic)

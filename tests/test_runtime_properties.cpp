@@ -1,0 +1,263 @@
+// Properties of the runtime's evaluator and integrator on generated models: f(target) = 0
+// exactly, weights sum to 1, condition (b) of Theorem 1 on sampled points, bad-input handling,
+// the integration step and the streaming Stepper.
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "bmds/runtime/stepper.hpp"
+#include "chain_d2_k8_double.hpp"
+#include "chain_d2_k8_float.hpp"
+#include "chain_d6_k15_double.hpp"
+#include "chain_d6_k15_float.hpp"
+#include "support/state_samples.hpp"
+
+namespace {
+
+template <typename View>
+typename View::Scalar lyapunov_rate(const View& m, int k, const typename View::Scalar* x,
+                                    const typename View::Scalar* f) {
+  // (x - mu^k)^T (Sxx^k)^-1 f = (W (x - mu)) . (W f)
+  using S = typename View::Scalar;
+  const int d = View::Dim;
+  const S* w = m.inv_chol + k * d * d;
+  S sum = 0;
+  for (int i = 0; i < d; ++i) {
+    S a = 0, b = 0;
+    for (int j = 0; j <= i; ++j) {
+      a += w[i * d + j] * (x[j] - m.mu_x[k * d + j]);
+      b += w[i * d + j] * f[j];
+    }
+    sum += a * b;
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("f(target) = 0 exactly, in Omega^1 and D", "", double, float) {
+  auto check = [](const auto& m) {
+    using View = std::decay_t<decltype(m)>;
+    bmds::StateVector<typename View::Scalar, View::Dim> xi;
+    for (int i = 0; i < View::Dim; ++i) xi[i] = m.target[i];
+    const auto e = bmds::evaluate(m, xi);
+    CHECK(e.status == bmds::Status::kOk);
+    CHECK(e.region == 1);
+    CHECK(e.in_domain);
+    for (int i = 0; i < View::Dim; ++i) CHECK(e.velocity[i] == 0);
+    const auto s = bmds::integrate_step(m, xi, typename View::Scalar(0.001));
+    for (int i = 0; i < View::Dim; ++i) CHECK(s.next[i] == xi[i]);
+  };
+  if constexpr (std::is_same_v<TestType, double>) {
+    check(chain2::kModel);
+    check(chain6::kModel);
+  } else {
+    check(chain2f::kModel);
+    check(chain6f::kModel);
+  }
+}
+
+TEST_CASE("the weights sum to 1: with every A^k = 0 and B^k = c, f = c to rounding") {
+  // Same K Gaussians as chain6, affine parts replaced: Eq. 10's pair blend and Eq. 7's blend
+  // over all K must both reproduce the constant.
+  const auto& m = chain6::kModel;
+  static double zero_a[chain6::kNumGaussians * 36] = {};
+  static double const_b[chain6::kNumGaussians * 6];
+  for (int i = 0; i < chain6::kNumGaussians * 6; ++i) const_b[i] = 0.25 + 0.125 * (i % 6);
+  bmds::ModelView<double, 6, chain6::kNumGaussians> flat = m;
+  flat.A = zero_a;
+  flat.B = const_b;
+  const std::uint64_t seed = 31;
+  INFO("seed " << seed);
+  std::mt19937_64 rng(seed);
+  int in_blend = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const int k = static_cast<int>(rng() % chain6::kNumGaussians);
+    bmds::StateVector<double, 6> xi;
+    for (int i = 0; i < 6; ++i) {
+      xi[i] = m.target[i] + m.mu_x[k * 6 + i] + 0.05 * bmds::test::rough_normal(rng);
+    }
+    const auto e = bmds::evaluate(flat, xi);
+    const auto g = bmds::evaluate_gmr(flat, xi);
+    if (!e.in_domain) continue;
+    ++in_blend;
+    for (int i = 0; i < 6; ++i) {
+      CHECK(std::abs(e.velocity[i] - const_b[i]) <= 4e-16 * const_b[i]);
+      CHECK(std::abs(g.velocity[i] - const_b[i]) <= 4e-15 * const_b[i]);
+    }
+  }
+  CHECK(in_blend > 10000);
+}
+
+TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", "", double, float) {
+  auto check = [](const auto& m, std::uint64_t seed) {
+    using View = std::decay_t<decltype(m)>;
+    using S = typename View::Scalar;
+    constexpr int d = View::Dim;
+    constexpr int num_k = View::MaxK;
+    INFO("d = " << d << ", seed " << seed);
+    std::mt19937_64 rng(seed);
+    int judged = 0;
+    for (int n = 0; n < 20000; ++n) {
+      const int k = static_cast<int>(rng() % num_k);
+      S x[d];
+      for (int i = 0; i < d; ++i) {
+        x[i] = static_cast<S>(static_cast<double>(m.mu_x[k * d + i]) +
+                              0.06 * bmds::test::rough_normal(rng));
+      }
+      const auto e = bmds::evaluate_centred(m, x);
+      if (!e.in_domain) continue;
+      const int r = e.region - 1;
+      S value = 0;
+      if (r == 0) {
+        for (int i = 0; i < d; ++i) value -= x[i] * e.velocity[i];
+      } else if (r == num_k - 1) {
+        for (int i = 0; i < d; ++i) value += m.normal[r * d + i] * e.velocity[i];
+      } else {
+        value = lyapunov_rate(m, r + 1, x, e.velocity.data()) -
+                lyapunov_rate(m, r, x, e.velocity.data());
+      }
+      ++judged;
+      INFO("region " << e.region);
+      REQUIRE(value > 0);
+    }
+    CHECK(judged > 5000);
+  };
+  if constexpr (std::is_same_v<TestType, double>) {
+    check(chain2::kModel, 41);
+    check(chain6::kModel, 42);
+  } else {
+    check(chain2f::kModel, 43);
+    check(chain6f::kModel, 44);
+  }
+}
+
+TEST_CASE("NaN/Inf states give a status error and a zero velocity") {
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (double b : bad) {
+    for (int i = 0; i < 2; ++i) {
+      chain2::State xi(0.3, 0.1);
+      xi[i] = b;
+      const auto e = chain2::evaluate(xi);
+      CHECK(e.status == bmds::Status::kNonFiniteState);
+      CHECK(e.velocity.isZero(0.0));
+      const auto s = chain2::integrate_step(xi, 0.001);
+      CHECK(s.evaluation.status == bmds::Status::kNonFiniteState);
+      CHECK(s.evaluation.velocity.isZero(0.0));
+    }
+  }
+  chain2::State ok(0.3, 0.1);
+  CHECK(chain2::integrate_step(ok, std::nan("")).evaluation.status ==
+        bmds::Status::kNonFiniteState);
+  CHECK(chain2::integrate_step(ok, -0.001).evaluation.status == bmds::Status::kNonFiniteState);
+}
+
+TEST_CASE("far outside D (|xi| up to 1e150) the velocity is the finite fallback A^1 xi") {
+  for (double scale : {1e3, 1e10, 1e50, 1e100, 1e150}) {
+    INFO("scale " << scale);
+    chain6::State xi;
+    for (int i = 0; i < 6; ++i) xi[i] = (i % 2 ? -scale : scale) * (1 + 0.1 * i);
+    const auto e = chain6::evaluate(xi);
+    REQUIRE(e.status == bmds::Status::kOk);
+    CHECK(!e.in_domain);
+    CHECK(e.region == 0);
+    for (int i = 0; i < 6; ++i) {
+      double want = 0;
+      for (int j = 0; j < 6; ++j) want += chain6::kA[i * 6 + j] * (xi[j] - chain6::kTarget[j]);
+      CHECK(std::isfinite(e.velocity[i]));
+      CHECK(e.velocity[i] == want);
+    }
+  }
+  chain2f::State xf(1e30f, -1e30f);
+  const auto ef = chain2f::evaluate(xf);
+  CHECK(ef.status == bmds::Status::kOk);
+  CHECK(!ef.in_domain);
+  CHECK(ef.velocity.allFinite());
+}
+
+TEST_CASE("integrate_step: Euler step, optional speed limit") {
+  const chain2::State xi(0.6, -0.2);
+  const auto free = chain2::integrate_step(xi, 0.01);
+  const auto e = chain2::evaluate(xi);
+  REQUIRE(free.evaluation.status == bmds::Status::kOk);
+  CHECK(!free.speed_limited);
+  for (int i = 0; i < 2; ++i) CHECK(free.next[i] == xi[i] + 0.01 * e.velocity[i]);
+  const double speed = e.velocity.norm();
+  REQUIRE(speed > 0.1);
+  const auto limited = chain2::integrate_step(xi, 0.01, 0.1);
+  CHECK(limited.speed_limited);
+  CHECK(limited.evaluation.velocity.norm() == Approx(0.1).epsilon(1e-15));
+  CHECK(limited.evaluation.velocity.normalized().isApprox(e.velocity.normalized(), 1e-15));
+  const auto loose = chain2::integrate_step(xi, 0.01, 10 * speed);
+  CHECK(!loose.speed_limited);
+  // Limit with huge velocities (far away): no overflow in the norm.
+  const chain2::State far(1e200, 1e200);
+  const auto big = chain2::integrate_step(far, 0.001, 1.0);
+  CHECK(big.speed_limited);
+  CHECK(big.evaluation.velocity.norm() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("closed loop at 1 kHz from the chain's start reaches the target") {
+  for (int k : {2, 5, 7}) {
+    chain2::State xi;
+    for (int i = 0; i < 2; ++i) xi[i] = chain2::kTarget[i] + chain2::kMuX[k * 2 + i];
+    int n = 0;
+    for (; n < 20000; ++n) {
+      xi = chain2::integrate_step(xi, 0.001).next;
+      if ((xi - chain2::State(chain2::kTarget[0], chain2::kTarget[1])).norm() < 1e-3) break;
+    }
+    INFO("start at G^" << k + 1 << ", steps " << n);
+    CHECK(n < 20000);
+  }
+}
+
+TEST_CASE("Stepper: reset, period lookahead, held setpoints on bad input, counters") {
+  bmds::StepperConfig<double> config;
+  config.period_us = 1000;
+  config.max_speed_per_s = 0.5;
+  bmds::Stepper<chain2::View> stepper(chain2::kModel, config);
+  const chain2::State start(chain2::kTarget[0] + 0.5, chain2::kTarget[1] + 0.1);
+
+  auto before = stepper.step(0, start);
+  CHECK(before.status == bmds::StepStatus::kNotReset);
+  CHECK(before.setpoint == start);
+
+  stepper.reset(start, 1'000'000);
+  auto out = stepper.step(1'001'000, start);
+  REQUIRE(out.status == bmds::StepStatus::kOk);
+  const auto expected = bmds::integrate_step(chain2::kModel, start, 0.001, 0.5);
+  CHECK(out.setpoint == expected.next);
+  CHECK(out.velocity == expected.evaluation.velocity);
+  CHECK(out.region == expected.evaluation.region);
+
+  const auto held = out.setpoint;
+  chain2::State nan_state(std::nan(""), 0.0);
+  out = stepper.step(1'002'000, nan_state);
+  CHECK(out.status == bmds::StepStatus::kNonFiniteState);
+  CHECK(out.setpoint == held);
+  CHECK(out.velocity.isZero(0.0));
+
+  out = stepper.step(1'001'500, start);  // time went backwards
+  CHECK(out.status == bmds::StepStatus::kTimeWentBackwards);
+  CHECK(out.setpoint == held);
+  CHECK(stepper.rejected_steps() == 3);
+
+  CHECK(stepper.late_steps() == 0);
+  out = stepper.step(1'010'000, start);  // 8 ms after the last accepted step
+  CHECK(out.status == bmds::StepStatus::kOk);
+  CHECK(stepper.late_steps() == 1);
+
+  // Streaming a closed loop on virtual time reaches the target.
+  chain2::State xi = start;
+  std::int64_t now_us = 2'000'000;
+  stepper.reset(xi, now_us);
+  for (int n = 0; n < 10000; ++n) {
+    now_us += 1000;
+    xi = stepper.step(now_us, xi).setpoint;
+  }
+  CHECK((xi - chain2::State(chain2::kTarget[0], chain2::kTarget[1])).norm() < 1e-3);
+  CHECK(stepper.late_steps() == 1);
+}
