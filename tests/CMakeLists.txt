@@ -78,3 +78,36 @@ set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
   PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
 bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
   LIBS bmds::runtime bmds::trainer bmds::deterministic)
+
+# End to end through the `bmds` tool (when this build has it).
+if(TARGET bmds)
+  # bm_add_model runs the generator at build time; a user-style C++17 program links the result.
+  bm_add_model(TARGET bmds_test_angle_model MODEL data/chain_d2_k8.json SCALAR float NAME angle)
+  add_executable(test_user_style user_style/user_controller.cpp)
+  target_link_libraries(test_user_style PRIVATE bmds_test_angle_model)
+  set_target_properties(test_user_style PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(test_user_style PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra
+                                                 -Wpedantic -Werror)
+  add_test(NAME codegen_user_style_program COMMAND test_user_style)
+
+  set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_codegen_cli.cmake)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  add_test(NAME codegen_cli_matches_golden COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/chain2f.hpp -DNAME=chain2f -DSCALAR=float
+    -DGOLDEN=${BMDS_GOLDEN_DIR}/chain_d2_k8_float.hpp -P ${_cli})
+  add_test(NAME codegen_cli_refuses_non_spd_sigma COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/bad_sigma_d2_k8.json
+    -DOUT=${_out}/bad.hpp -DNAME=bad -DSCALAR=double
+    "-DEXPECT_ERROR=bad_sigma_d2_k8.json: field 'gaussians\\[3\\].sigma': not positive definite"
+    -P ${_cli})
+  add_test(NAME codegen_cli_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
+    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double
+    "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails"
+    -P ${_cli})
+  add_test(NAME codegen_cli_refuses_bad_name COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/badname.hpp -DNAME=namespace -DSCALAR=double
+    "-DEXPECT_ERROR=not a C\\+\\+ identifier" -P ${_cli})
+endif()
