@@ -28,3 +28,7 @@ if(BMDS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+if(BMDS_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,64 @@
+// Evaluates Eq. 10 once per state between callgrind client requests, so that
+// benchmarks/instructions.sh can count the instructions of each evaluation separately.
+// Usage (under valgrind --tool=callgrind --collect-atstart=no): instruction_probe MODEL [N]
+// with MODEL one of chain2, chain2f, chain6, chain6f.
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bench_models.hpp"
+#include "support/state_samples.hpp"
+
+namespace {
+
+template <typename View>
+__attribute__((noinline)) bmds::Evaluation<typename View::Scalar, View::Dim> probe(
+    const View& model, const bmds::StateVector<typename View::Scalar, View::Dim>& xi) {
+  return bmds::evaluate(model, xi);
+}
+
+template <const auto& Model>
+int run(int count) {
+  using View = std::decay_t<decltype(Model)>;
+  using Scalar = typename View::Scalar;
+  const auto file = bmds::trainer::read_model_file(bench::model_file(View::Dim));
+  const auto samples = bmds::test::sample_states(file, count, 99, 1e30);
+  std::vector<bmds::StateVector<Scalar, View::Dim>> states;
+  for (const auto& s : samples) {
+    bmds::StateVector<Scalar, View::Dim> xi;
+    for (int i = 0; i < View::Dim; ++i) xi[i] = static_cast<Scalar>(s[i]);
+    states.push_back(xi);
+  }
+  double sink = 0;
+  probe(Model, states[1]);  // warm-up: lazy binding etc. outside the measurement
+  for (const auto& xi : states) {
+    CALLGRIND_ZERO_STATS;
+    CALLGRIND_TOGGLE_COLLECT;  // on: collection is off at start (--collect-atstart=no)
+    const auto e = probe(Model, xi);
+    CALLGRIND_TOGGLE_COLLECT;  // off
+    CALLGRIND_DUMP_STATS;
+    sink += static_cast<double>(e.velocity[0]) + e.region;
+  }
+  std::printf("%g\n", sink);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: instruction_probe chain2|chain2f|chain6|chain6f [N]\n");
+    return 2;
+  }
+  const std::string name = argv[1];
+  const int count = argc > 2 ? std::atoi(argv[2]) : 200;
+  if (name == "chain2") return run<chain2::kModel>(count);
+  if (name == "chain2f") return run<chain2f::kModel>(count);
+  if (name == "chain6") return run<chain6::kModel>(count);
+  if (name == "chain6f") return run<chain6f::kModel>(count);
+  std::fprintf(stderr, "unknown model %s\n", name.c_str());
+  return 2;
+}
