@@ -52,6 +52,17 @@ inline int dim_of(const View& model) noexcept {
   return View::Dim == Eigen::Dynamic ? model.dim : View::Dim;
 }
 
+/// An upper bound of log(K) with a margin, from integers only (no libm): ceil(log2 K) ln 2
+/// + 1e-3. When log(delta K) - log N_max exceeds it, the domain test's sum (K terms, each <= 1
+/// up to rounding; rounding error far below the margin even for K = 2048 in float) cannot
+/// reach exp(excess), so skipping the sum decides exactly as computing it would.
+template <typename Scalar>
+inline Scalar log_count_bound(int count) noexcept {
+  int bits = 0;
+  while (bits < 30 && (1 << bits) < count) ++bits;
+  return static_cast<Scalar>(bits) * Scalar(0.6931471805599453) + Scalar(1e-3);
+}
+
 /// out = A^k x (+ B^k when with_bias). Real-time safe.
 template <typename View>
 inline void affine(const View& model, int k, const typename View::Scalar* x, bool with_bias,
@@ -118,6 +129,8 @@ inline bool in_domain(const View& model, const typename View::Scalar* log_n,
   if (!(log_max > -std::numeric_limits<Scalar>::infinity())) return false;  // all underflowed
   const Scalar excess = model.log_delta_k - log_max;
   if (excess <= Scalar(0)) return true;
+  // The sum is at most K (up to rounding) < exp(excess): decided without its K exps.
+  if (excess > detail::log_count_bound<Scalar>(model.num_gaussians)) return false;
   const Scalar needed = portable_exp(excess);
   Scalar sum = 0;
   for (int k = 0; k < model.num_gaussians; ++k) {
