@@ -101,11 +101,15 @@ if(TARGET bmds)
     -DOUT=${_out}/bad.hpp -DNAME=bad -DSCALAR=double
     "-DEXPECT_ERROR=bad_sigma_d2_k8.json: field 'gaussians\\[3\\].sigma': not positive definite"
     -P ${_cli})
-  add_test(NAME codegen_cli_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
+  add_test(NAME codegen_cli_strict_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
-    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double
+    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--strict
     "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails"
     -P ${_cli})
+  add_test(NAME codegen_cli_warns_on_sampled_violations COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
+    -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double
+    "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
   add_test(NAME codegen_cli_refuses_bad_name COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
     -DOUT=${_out}/badname.hpp -DNAME=namespace -DSCALAR=double

@@ -54,7 +54,7 @@ std::string output_hash(const View& m, std::uint64_t seed) {
     const auto g = bmds::evaluate_gmr(m, xi);
     for (int i = 0; i < d; ++i) append_bits(bytes, g.velocity[i]);
   }
-  return bmds::trainer::sha256_hex(bytes);
+  return bmds::trainer::Sha256::hex(bytes);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ struct CodegenArgs {
   std::string name;
   std::string scalar = "double";
   int check_samples = 200;
+  bool strict = false;
 };
 
 std::string read_bytes(const std::string& path) {
@@ -38,6 +39,7 @@ int run_codegen(const CodegenArgs& args) {
   const trainer::ModelFile model = trainer::read_model_file(args.model_path);
   codegen::ValidationOptions validation;
   validation.samples_per_gaussian = args.check_samples;
+  validation.strict = args.strict;
   const auto report = codegen::validate_model(model, args.model_path, validation);
 
   codegen::HeaderOptions options;
@@ -52,11 +54,21 @@ int run_codegen(const CodegenArgs& args) {
     throw trainer::InputError(args.model_path, 0, "", e.what());
   }
   trainer::write_file_atomically(args.output_path, header);
+  if (!report.sampled_summary.empty()) {
+    std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
+              << " (the header is written; --strict refuses such a model)\n";
+  }
   std::cerr << "bmds codegen: " << args.output_path << ": namespace " << args.name
             << ", d = " << model.dim << ", K = " << model.gaussians.size() << ", " << args.scalar
-            << "; checks passed (condition (b) on " << report.condition_b_points
-            << " sampled points, (c) on " << report.condition_c_points << ", "
-            << report.boundary_band_skipped << " on a boundary band skipped)\n";
+            << "; ";
+  if (args.check_samples == 0) {
+    std::cerr << "sampled checks skipped\n";
+  } else {
+    std::cerr << "sampled checks: (b) failed at " << report.condition_b_failures << " of "
+              << report.condition_b_points << " points, (c) at " << report.condition_c_failures
+              << " of " << report.condition_c_points << ", " << report.boundary_band_skipped
+              << " points on a boundary band skipped\n";
+  }
   return 0;
 }
 
@@ -88,6 +100,9 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
                   "Sampled points per Gaussian for conditions (b) and (c); 0 skips them")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("--strict", args->strict,
+                "Refuse the model when the sampled checks of (b) or (c) find a violation too "
+                "(by default they are reported as a warning, as the trainer does)");
   cmd->callback([args, &commands] { commands.run = [args] { return run_codegen(*args); }; });
 }
 

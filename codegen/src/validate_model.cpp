@@ -264,12 +264,16 @@ ValidationReport validate_model(const trainer::ModelFile& model, const std::stri
       }
     }
   }
+  sampler.report.condition_b_failures = sampler.failures_b;
+  sampler.report.condition_c_failures = sampler.failures_c;
   if (sampler.failures_b + sampler.failures_c > 0) {
-    refuse("gaussians", sampler.first_failure + " (" + std::to_string(sampler.failures_b) + " of " +
-                            std::to_string(sampler.report.condition_b_points) +
-                            " points fail (b), " + std::to_string(sampler.failures_c) + " of " +
-                            std::to_string(sampler.report.condition_c_points) + " fail (c); seed " +
-                            std::to_string(options.seed) + ")");
+    sampler.report.sampled_summary = sampler.first_failure + " (" +
+                                     std::to_string(sampler.failures_b) + " of " +
+                                     std::to_string(sampler.report.condition_b_points) +
+                                     " points fail (b), " + std::to_string(sampler.failures_c) +
+                                     " of " + std::to_string(sampler.report.condition_c_points) +
+                                     " fail (c); seed " + std::to_string(options.seed) + ")";
+    if (options.strict) refuse("gaussians", sampler.report.sampled_summary);
   }
   return sampler.report;
 }

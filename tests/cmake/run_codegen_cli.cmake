@@ -1,14 +1,21 @@
 # Runs `bmds codegen` as a user would and checks its contract. Variables:
 #   BMDS, MODEL, OUT, NAME, SCALAR, EXTRA (a ;-list), and either GOLDEN (success expected, the
 #   output must equal GOLDEN byte for byte) or EXPECT_ERROR (exit code 2, stderr must match this
-#   regex, and no output file may exist).
+#   regex, and no output file may exist), or EXPECT_WARNING (success, stderr must match).
 get_filename_component(_dir ${OUT} DIRECTORY)
 file(MAKE_DIRECTORY ${_dir})
 file(REMOVE ${OUT})
 execute_process(
   COMMAND ${BMDS} codegen ${MODEL} -o ${OUT} --name ${NAME} --scalar ${SCALAR} ${EXTRA}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(DEFINED GOLDEN)
+if(DEFINED EXPECT_WARNING)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT})
+    message(FATAL_ERROR "expected success with a warning, got ${rc}: ${err}")
+  endif()
+  if(NOT err MATCHES "${EXPECT_WARNING}")
+    message(FATAL_ERROR "stderr does not match '${EXPECT_WARNING}': ${err}")
+  endif()
+elseif(DEFINED GOLDEN)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "bmds codegen failed (${rc}): ${err}")
   endif()
