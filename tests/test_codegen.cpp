@@ -125,6 +125,8 @@ TEST_CASE("the golden headers are exactly what the generator emits today (drift 
       {"chain_d6_k15.json", "chain6", ScalarType::kDouble, "chain_d6_k15_double.hpp"},
       {"chain_d6_k15.json", "chain6f", ScalarType::kFloat, "chain_d6_k15_float.hpp"},
       {"random_d3_k6.json", "random3", ScalarType::kDouble, "random_d3_k6_double.hpp"},
+      {"example_trained.json", "example", ScalarType::kDouble, "example_trained_double.hpp"},
+      {"example_trained.json", "examplef", ScalarType::kFloat, "example_trained_float.hpp"},
   };
   for (const auto& g : goldens) {
     INFO(g.header << " (regenerate with scripts/update_golden_headers)");

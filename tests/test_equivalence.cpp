@@ -9,6 +9,8 @@
 #include "chain_d2_k8_float.hpp"
 #include "chain_d6_k15_double.hpp"
 #include "chain_d6_k15_float.hpp"
+#include "example_trained_double.hpp"
+#include "example_trained_float.hpp"
 #include "random_d3_k6_double.hpp"
 #include "support/dense_oracle.hpp"
 #include "support/state_samples.hpp"
@@ -102,12 +104,14 @@ TEST_CASE("generated double headers agree with the trainer's view (bitwise) and 
   check_model(chain2::kModel, "chain_d2_k8.json", tol, 101);
   check_model(chain6::kModel, "chain_d6_k15.json", tol, 102);
   check_model(random3::kModel, "random_d3_k6.json", tol, 103);
+  check_model(example::kModel, "example_trained.json", tol, 104);  // trained by bmds train
 }
 
 TEST_CASE("generated float headers agree with the trainer's double view and the oracle") {
   const Tolerances tol{1e-5, 1e-5};
   check_model(chain2f::kModel, "chain_d2_k8.json", tol, 201);
   check_model(chain6f::kModel, "chain_d6_k15.json", tol, 202);
+  check_model(examplef::kModel, "example_trained.json", tol, 203);
 }
 
 TEST_CASE("the boundary band is where ties are decided by rule: lowest k, plane side <= 0") {

@@ -11,6 +11,9 @@
 #include "chain_d2_k8_float.hpp"
 #include "chain_d6_k15_double.hpp"
 #include "chain_d6_k15_float.hpp"
+#include "example_trained_double.hpp"
+#include "example_trained_float.hpp"
+#include "support/dense_oracle.hpp"
 #include "support/state_samples.hpp"
 
 namespace {
@@ -52,9 +55,11 @@ TEMPLATE_TEST_CASE("f(target) = 0 exactly, in Omega^1 and D", "", double, float)
   if constexpr (std::is_same_v<TestType, double>) {
     check(chain2::kModel);
     check(chain6::kModel);
+    check(example::kModel);
   } else {
     check(chain2f::kModel);
     check(chain6f::kModel);
+    check(examplef::kModel);
   }
 }
 
@@ -91,25 +96,42 @@ TEST_CASE("the weights sum to 1: with every A^k = 0 and B^k = c, f = c to roundi
 }
 
 TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", "", double, float) {
-  auto check = [](const auto& m, std::uint64_t seed) {
+  // Points on the boundary band (test_equivalence) are not judged: f jumps there. The value
+  // must be > 0 elsewhere (float: > -1e-5 of its scale, the float rounding of the blend).
+  auto check = [](const auto& m, const char* file, std::uint64_t seed) {
     using View = std::decay_t<decltype(m)>;
     using S = typename View::Scalar;
     constexpr int d = View::Dim;
     constexpr int num_k = View::MaxK;
-    INFO("d = " << d << ", seed " << seed);
-    std::mt19937_64 rng(seed);
+    INFO(file << ", seed " << seed);
+    const auto model = bmds::trainer::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
+    double extent = 0;  // the model's size: max |mu_x^k|
+    for (const auto& g : model.gaussians)
+      extent = std::max(extent, g.mu.head(d).cwiseAbs().maxCoeff());
     int judged = 0;
-    for (int n = 0; n < 20000; ++n) {
-      const int k = static_cast<int>(rng() % num_k);
+    for (const auto& state : bmds::test::sample_states(model, 20000, seed, 1e3)) {
       S x[d];
+      double largest = 0;
       for (int i = 0; i < d; ++i) {
-        x[i] = static_cast<S>(static_cast<double>(m.mu_x[k * d + i]) +
-                              0.06 * bmds::test::rough_normal(rng));
+        x[i] = static_cast<S>(state[i] - model.target[i]);
+        largest = std::max(largest, std::abs(static_cast<double>(x[i])));
       }
+      // (b) excludes the target itself. Next to it f is the rounding residue of the exact
+      // cancellation B^1 h1 + B^2 h2 = 0 (~eps |B|), not A x: such points are not judged.
+      if (!(largest > (std::is_same_v<S, double> ? 1e-8 : 1e-3) * extent)) continue;
       const auto e = bmds::evaluate_centred(m, x);
       if (!e.in_domain) continue;
+      Eigen::VectorXd xd(d);
+      for (int i = 0; i < d; ++i) xd[i] = static_cast<double>(x[i]) + model.target[i];
+      const auto o = bmds::test::oracle_evaluate(model, xd);
+      const double band = std::is_same_v<S, double> ? 1e-9 : 1e-4;
+      if (std::abs(o.nearest_gap) < band * 100 || std::abs(o.domain_gap) < band ||
+          std::abs(o.plane_gap) < band) {
+        continue;
+      }
       const int r = e.region - 1;
-      S value = 0;
+      S value = 0, scale = 0;
+      for (int i = 0; i < d; ++i) scale += std::abs(x[i]) * std::abs(e.velocity[i]);
       if (r == 0) {
         for (int i = 0; i < d; ++i) value -= x[i] * e.velocity[i];
       } else if (r == num_k - 1) {
@@ -119,17 +141,23 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
                 lyapunov_rate(m, r, x, e.velocity.data());
       }
       ++judged;
-      INFO("region " << e.region);
-      REQUIRE(value > 0);
+      INFO("region " << e.region << " at " << xd.transpose() << ": " << value);
+      if (std::is_same_v<S, double> || r != 0) {
+        REQUIRE(value > 0);
+      } else {
+        REQUIRE(value > -S(1e-5) * scale);  // float near the target: rounding of the blend
+      }
     }
     CHECK(judged > 5000);
   };
   if constexpr (std::is_same_v<TestType, double>) {
-    check(chain2::kModel, 41);
-    check(chain6::kModel, 42);
+    check(chain2::kModel, "chain_d2_k8.json", 41);
+    check(chain6::kModel, "chain_d6_k15.json", 42);
+    check(example::kModel, "example_trained.json", 45);
   } else {
-    check(chain2f::kModel, 43);
-    check(chain6f::kModel, 44);
+    check(chain2f::kModel, "chain_d2_k8.json", 43);
+    check(chain6f::kModel, "chain_d6_k15.json", 44);
+    check(examplef::kModel, "example_trained.json", 46);
   }
 }
 
