@@ -40,3 +40,16 @@ endforeach()
 # and in its AVX-512 intrinsics; a source property so that it follows bmds::warnings.
 set_source_files_properties(bench_evaluate.cpp instruction_probe.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-null-dereference;-Wno-maybe-uninitialized")
+
+# Optionally the same benchmarks on your own trained model (e.g. a LASA shape):
+#   cmake --preset release -DBMDS_BENCH_MODEL=/path/to/model.json
+set(BMDS_BENCH_MODEL "" CACHE FILEPATH "A model file to benchmark in addition to the fixtures")
+if(BMDS_BENCH_MODEL AND TARGET bmds)
+  bm_add_model(TARGET bmds_bench_user_model MODEL ${BMDS_BENCH_MODEL} NAME user SCALAR double
+               HEADER user_model.hpp)
+  bm_add_model(TARGET bmds_bench_user_modelf MODEL ${BMDS_BENCH_MODEL} NAME userf SCALAR float)
+  foreach(_t bench_evaluate_deterministic bench_evaluate_fast instruction_probe)
+    target_link_libraries(${_t} PRIVATE bmds_bench_user_model bmds_bench_user_modelf)
+    target_compile_definitions(${_t} PRIVATE BMDS_BENCH_USER_MODEL="${BMDS_BENCH_MODEL}")
+  endforeach()
+endif()

@@ -46,9 +46,10 @@ namespace {
 
 constexpr int kStateCount = 4096;  // cycled through, so branches see realistic variety
 
-template <typename Scalar, int Dim>
-std::vector<bmds::StateVector<Scalar, Dim>> states_for(int dim) {
-  const auto model = bmds::trainer::read_model_file(bench::model_file(dim));
+template <const auto& Model, typename Scalar = typename std::decay_t<decltype(Model)>::Scalar,
+          int Dim = std::decay_t<decltype(Model)>::Dim>
+std::vector<bmds::StateVector<Scalar, Dim>> states_for() {
+  const auto model = bmds::trainer::read_model_file(bench::model_file(Model));
   std::vector<bmds::StateVector<Scalar, Dim>> out;
   for (const auto& s : bmds::test::sample_states(model, kStateCount, 77, 1e30)) {
     bmds::StateVector<Scalar, Dim> xi;
@@ -60,8 +61,7 @@ std::vector<bmds::StateVector<Scalar, Dim>> states_for(int dim) {
 
 template <const auto& Model>
 void BM_Evaluate(benchmark::State& state) {
-  using View = std::decay_t<decltype(Model)>;
-  const auto states = states_for<typename View::Scalar, View::Dim>(View::Dim);
+  const auto states = states_for<Model>();
   std::size_t i = 0;
   for (auto _ : state) {
     auto e = bmds::evaluate(Model, states[i]);
@@ -74,7 +74,7 @@ template <const auto& Model>
 void BM_IntegrateStep(benchmark::State& state) {
   using View = std::decay_t<decltype(Model)>;
   using Scalar = typename View::Scalar;
-  const auto states = states_for<Scalar, View::Dim>(View::Dim);
+  const auto states = states_for<Model>();
   std::size_t i = 0;
   for (auto _ : state) {
     auto s = bmds::integrate_step(Model, states[i], Scalar(0.001), Scalar(0.5));
@@ -85,8 +85,7 @@ void BM_IntegrateStep(benchmark::State& state) {
 
 template <const auto& Model>
 void BM_EvaluateGmr(benchmark::State& state) {
-  using View = std::decay_t<decltype(Model)>;
-  const auto states = states_for<typename View::Scalar, View::Dim>(View::Dim);
+  const auto states = states_for<Model>();
   std::size_t i = 0;
   for (auto _ : state) {
     auto e = bmds::evaluate_gmr(Model, states[i]);
@@ -95,9 +94,9 @@ void BM_EvaluateGmr(benchmark::State& state) {
   }
 }
 
+template <const auto& Model>
 void BM_CommonPattern(benchmark::State& state) {
-  const int dim = static_cast<int>(state.range(0));
-  const auto model = bmds::trainer::read_model_file(bench::model_file(dim));
+  const auto model = bmds::trainer::read_model_file(bench::model_file(Model));
   std::vector<Eigen::VectorXd> states;
   for (const auto& s : bmds::test::sample_states(model, kStateCount, 77, 1e30)) states.push_back(s);
   std::size_t i = 0;
@@ -127,10 +126,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("\n[%s build] speed-up of the generated header over the common MatrixXd way:\n",
                 BMDS_BENCH_FLAVOUR);
     const std::pair<const char*, const char*> pairs[] = {
-        {"BM_Evaluate<chain2::kModel>", "BM_CommonPattern/2"},
-        {"BM_Evaluate<chain2f::kModel>", "BM_CommonPattern/2"},
-        {"BM_Evaluate<chain6::kModel>", "BM_CommonPattern/6"},
-        {"BM_Evaluate<chain6f::kModel>", "BM_CommonPattern/6"}};
+        {"BM_Evaluate<chain2::kModel>", "BM_CommonPattern<chain2::kModel>"},
+        {"BM_Evaluate<chain2f::kModel>", "BM_CommonPattern<chain2::kModel>"},
+        {"BM_Evaluate<chain6::kModel>", "BM_CommonPattern<chain6::kModel>"},
+        {"BM_Evaluate<chain6f::kModel>", "BM_CommonPattern<chain6::kModel>"},
+        {"BM_Evaluate<user::kModel>", "BM_CommonPattern<user::kModel>"},
+        {"BM_Evaluate<userf::kModel>", "BM_CommonPattern<user::kModel>"}};
     for (const auto& [ours, common] : pairs) {
       if (ns_.count(ours) && ns_.count(common)) {
         std::printf("  %-32s %8.1f ns vs %9.1f ns (CPU time): %6.0fx\n", ours, ns_[ours],
@@ -155,7 +156,15 @@ BENCHMARK_TEMPLATE(BM_IntegrateStep, chain6::kModel);
 BENCHMARK_TEMPLATE(BM_IntegrateStep, chain6f::kModel);
 BENCHMARK_TEMPLATE(BM_EvaluateGmr, chain2::kModel);
 BENCHMARK_TEMPLATE(BM_EvaluateGmr, chain6::kModel);
-BENCHMARK(BM_CommonPattern)->Arg(2)->Arg(6);
+BENCHMARK_TEMPLATE(BM_CommonPattern, chain2::kModel);
+BENCHMARK_TEMPLATE(BM_CommonPattern, chain6::kModel);
+#ifdef BMDS_BENCH_USER_MODEL
+BENCHMARK_TEMPLATE(BM_Evaluate, user::kModel);
+BENCHMARK_TEMPLATE(BM_Evaluate, userf::kModel);
+BENCHMARK_TEMPLATE(BM_IntegrateStep, user::kModel);
+BENCHMARK_TEMPLATE(BM_IntegrateStep, userf::kModel);
+BENCHMARK_TEMPLATE(BM_CommonPattern, user::kModel);
+#endif
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

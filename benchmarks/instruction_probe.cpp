@@ -24,7 +24,7 @@ template <const auto& Model>
 int run(int count) {
   using View = std::decay_t<decltype(Model)>;
   using Scalar = typename View::Scalar;
-  const auto file = bmds::trainer::read_model_file(bench::model_file(View::Dim));
+  const auto file = bmds::trainer::read_model_file(bench::model_file(Model));
   const auto samples = bmds::test::sample_states(file, count, 99, 1e30);
   std::vector<bmds::StateVector<Scalar, View::Dim>> states;
   for (const auto& s : samples) {
@@ -59,6 +59,10 @@ int main(int argc, char** argv) {
   if (name == "chain2f") return run<chain2f::kModel>(count);
   if (name == "chain6") return run<chain6::kModel>(count);
   if (name == "chain6f") return run<chain6f::kModel>(count);
+#ifdef BMDS_BENCH_USER_MODEL
+  if (name == "user") return run<user::kModel>(count);
+  if (name == "userf") return run<userf::kModel>(count);
+#endif
   std::fprintf(stderr, "unknown model %s\n", name.c_str());
   return 2;
 }

@@ -2,7 +2,8 @@
 # Instructions per evaluation of Eq. 10 (deterministic build) counted by callgrind, one count
 # per state, and the spread max/median over the states: the runtime should cost about the same
 # wherever the robot is. Usage: benchmarks/instructions.sh [BUILD_DIR] [STATES]
-# (BUILD_DIR defaults to build/release; the instruction_probe target must be built).
+# (BUILD_DIR defaults to build/release; the instruction_probe target must be built). With
+# BMDS_BENCH_USER=1 it also counts the model configured with -DBMDS_BENCH_MODEL=...
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build/release}"
@@ -13,7 +14,8 @@ command -v valgrind >/dev/null || { echo "instructions.sh: valgrind is not insta
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 printf "%-9s %7s %7s %7s %7s %7s\n" model states min median max max/med
-for model in chain2 chain2f chain6 chain6f; do
+models="chain2 chain2f chain6 chain6f${BMDS_BENCH_USER:+ user userf}"
+for model in $models; do
   valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$work/$model.%p" \
     "$probe" "$model" "$states" >/dev/null 2>"$work/$model.log"
   # One dump per state; each dump's "totals:" line is its instruction count (Ir).
