@@ -118,7 +118,10 @@ void BM_CommonPattern(benchmark::State& state) {
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& run : runs) ns_[run.benchmark_name()] = run.GetAdjustedCPUTime();
+    for (const auto& run : runs) {  // plain runs, or the median of repetitions
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      ns_[run.run_name.str()] = run.GetAdjustedCPUTime();
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   void Finalize() override {
