@@ -29,3 +29,89 @@ bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::train
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::trainer)
+
+# Hand-made fixture models (tests/support): independent of the trainer.
+add_library(bmds_test_fixtures STATIC support/fixture_models.cpp)
+target_include_directories(bmds_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bmds_test_fixtures PUBLIC bmds::trainer PRIVATE bmds::warnings)
+add_executable(make_fixture_model support/make_fixture_model.cpp)
+target_link_libraries(make_fixture_model PRIVATE bmds_test_fixtures bmds::warnings)
+
+# Code generator and runtime (issue 3). The golden headers under golden/ are the generator's
+# committed output; test_codegen_drift regenerates them and byte-compares.
+set(BMDS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(BMDS_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+function(bmds_add_runtime_test name)
+  bmds_add_test(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${BMDS_GOLDEN_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BMDS_TEST_DATA_DIR="${BMDS_TEST_DATA_DIR}"
+                                             BMDS_GOLDEN_DIR="${BMDS_GOLDEN_DIR}")
+  # GCC 12 at -O3 reports false null dereferences inside Eigen's dynamic-size products, which
+  # the oracle uses on purpose; our own code is clean of them (runtime/ and codegen/ keep it on).
+  # (a source property: it must come after bmds::warnings on the command line)
+  cmake_parse_arguments(ARG "" "" "SOURCES" ${ARGN})
+  set_source_files_properties(${ARG_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+endfunction()
+bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
+  LIBS bmds::trainer bmds::runtime bmds::deterministic)
+bmds_add_runtime_test(test_codegen SOURCES test_codegen.cpp LIBS bmds::codegen bmds_test_fixtures)
+bmds_add_runtime_test(test_runtime_properties SOURCES test_runtime_properties.cpp
+  LIBS bmds::runtime bmds::trainer bmds::deterministic)
+bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp
+  LIBS bmds::runtime bmds::trainer)
+
+# Plain executables (no Catch2: it needs exceptions) for the real-time build variants.
+function(bmds_add_runtime_program name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${BMDS_GOLDEN_DIR})
+  target_link_libraries(${name} PRIVATE bmds::runtime bmds::deterministic bmds::warnings)
+endfunction()
+bmds_add_runtime_program(test_no_exceptions test_no_exceptions.cpp)
+target_compile_options(test_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+add_test(NAME runtime_without_exceptions_and_rtti COMMAND test_no_exceptions)
+bmds_add_runtime_program(test_eigen_no_malloc test_eigen_no_malloc.cpp)
+target_compile_options(test_eigen_no_malloc PRIVATE -UNDEBUG -fno-exceptions -fno-rtti)
+add_test(NAME runtime_eigen_no_malloc COMMAND test_eigen_no_malloc)
+add_test(NAME runtime_eigen_no_malloc_positive_control COMMAND test_eigen_no_malloc --allocate)
+set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
+  PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
+bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
+  LIBS bmds::runtime bmds::trainer bmds::deterministic)
+
+# End to end through the `bmds` tool (when this build has it).
+if(TARGET bmds)
+  # bm_add_model runs the generator at build time; a user-style C++17 program links the result.
+  bm_add_model(TARGET bmds_test_angle_model MODEL data/chain_d2_k8.json SCALAR float NAME angle)
+  add_executable(test_user_style user_style/user_controller.cpp)
+  target_link_libraries(test_user_style PRIVATE bmds_test_angle_model)
+  set_target_properties(test_user_style PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+  target_compile_options(test_user_style PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra
+                                                 -Wpedantic -Werror)
+  add_test(NAME codegen_user_style_program COMMAND test_user_style)
+
+  set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_codegen_cli.cmake)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  add_test(NAME codegen_cli_matches_golden COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/chain2f.hpp -DNAME=chain2f -DSCALAR=float
+    -DGOLDEN=${BMDS_GOLDEN_DIR}/chain_d2_k8_float.hpp -P ${_cli})
+  add_test(NAME codegen_cli_refuses_non_spd_sigma COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/bad_sigma_d2_k8.json
+    -DOUT=${_out}/bad.hpp -DNAME=bad -DSCALAR=double
+    "-DEXPECT_ERROR=bad_sigma_d2_k8.json: field 'gaussians\\[3\\].sigma': not positive definite"
+    -P ${_cli})
+  add_test(NAME codegen_cli_strict_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
+    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--strict
+    "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails"
+    -P ${_cli})
+  add_test(NAME codegen_cli_warns_on_sampled_violations COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
+    -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double
+    "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
+  add_test(NAME codegen_cli_refuses_bad_name COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/badname.hpp -DNAME=namespace -DSCALAR=double
+    "-DEXPECT_ERROR=not a C\\+\\+ identifier" -P ${_cli})
+endif()
