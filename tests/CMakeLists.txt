@@ -29,3 +29,27 @@ bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::train
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+bmds_add_test(test_can_protocol SOURCES firmware_sim/test_can_protocol.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_bus_load SOURCES firmware_sim/test_can_bus_load.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_candump SOURCES firmware_sim/test_can_candump.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_closed_loop SOURCES firmware_sim/test_can_closed_loop.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp LIBS bmds::firmware_sim)
+# Replacing the global operator new/delete on top of malloc/free is what that test is about.
+target_compile_options(test_can_no_alloc PRIVATE -Wno-mismatched-new-delete)
+# The `vcan` test: real SocketCAN on Debian's kernel inside qemu (firmware_sim/vm/), one boot for
+# every CAN scenario. Sanitizer builds cannot link the guest programs statically: release runs it.
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  add_test(NAME vcan_socketcan_vm
+    COMMAND ${PROJECT_SOURCE_DIR}/firmware_sim/vm/run_vm_tests.sh ${CMAKE_CURRENT_BINARY_DIR}/vm
+            ${BMDS_VM_CACHE_DIR} $<TARGET_FILE:bmds_servo_sim> $<TARGET_FILE:bmds_can_controller>
+            $<TARGET_FILE:bmds_trace_check>)
+  set_tests_properties(vcan_socketcan_vm PROPERTIES LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 400
+                       RUN_SERIAL TRUE)
+endif()
+bmds_add_test(test_can_katana_task SOURCES firmware_sim/test_can_katana_task.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_model_field SOURCES firmware_sim/test_can_model_field.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_dbc SOURCES firmware_sim/test_can_dbc.cpp LIBS bmds::firmware_sim)
+target_compile_definitions(test_can_dbc PRIVATE BMDS_DBC_PATH="${PROJECT_SOURCE_DIR}/firmware_sim/bmds_joints.dbc")

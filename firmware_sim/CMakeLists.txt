@@ -1,0 +1,50 @@
+# Simulated joint servos, the CAN protocol and its transports, and the joint-space controller
+# (docs/firmware-sim.md, docs/can-protocol.md). The core takes time and I/O as parameters; only
+# socketcan_port.cpp and wall_clock.cpp touch the OS.
+add_library(bmds_firmware_sim STATIC
+  src/bus_load.cpp
+  src/candump_log.cpp
+  src/virtual_bus.cpp
+  src/servo_node.cpp
+  src/katana_arm.cpp
+  src/hoap3_arm.cpp
+  src/katana_setup.cpp
+  src/katana_task.cpp
+  src/socketcan_port.cpp
+  src/wall_clock.cpp
+)
+add_library(bmds::firmware_sim ALIAS bmds_firmware_sim)
+target_include_directories(bmds_firmware_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bmds_firmware_sim
+  PUBLIC bmds::runtime Eigen3::Eigen bmds::deterministic
+  PRIVATE bmds::warnings)
+target_compile_features(bmds_firmware_sim PUBLIC cxx_std_17)
+
+# Programs. The servo simulator, the controller and the trace checker also run inside the VM
+# (vm/), so they are linked statically there unless a sanitizer is on.
+set(_bmds_fw_static "")
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(_bmds_fw_static -static)
+endif()
+foreach(_tool servo_sim can_controller trace_check can_busload)
+  add_executable(bmds_${_tool} tools/${_tool}_main.cpp)
+  target_link_libraries(bmds_${_tool} PRIVATE bmds::firmware_sim bmds::warnings)
+  target_link_options(bmds_${_tool} PRIVATE ${_bmds_fw_static})
+endforeach()
+
+
+# Where the `vcan` VM test (registered in tests/CMakeLists.txt) keeps Debian's kernel.
+set(BMDS_VM_CACHE_DIR "${CMAKE_SOURCE_DIR}/build/vm-cache" CACHE PATH
+    "Where the VM test keeps Debian's kernel between runs")
+
+# Offline programs of the Katana scenario (may allocate; use the trainer's file handling).
+add_executable(bmds_katana_demos tools/katana_demos_main.cpp)
+target_link_libraries(bmds_katana_demos PRIVATE bmds::firmware_sim bmds::trainer bmds::warnings)
+add_executable(bmds_katana_sim tools/katana_sim_main.cpp)
+target_link_libraries(bmds_katana_sim PRIVATE bmds::firmware_sim bmds::trainer bmds::warnings)
+
+# Benchmark (not a test): wall-clock jitter of the loop, run by bench/run_jitter_benchmark.sh.
+if(BMDS_BUILD_BENCHMARKS)
+  add_executable(bmds_can_jitter bench/can_jitter_main.cpp)
+  target_link_libraries(bmds_can_jitter PRIVATE bmds::firmware_sim bmds::warnings)
+endif()

@@ -1,0 +1,242 @@
+// bmds_katana_sim: the Katana obstacle scenario closed-loop on the virtual CAN bus. The
+// controller follows a trained BM model (--model, the trainer's JSON) or, without one, a linear
+// joint-space attractor (a baseline that ignores the obstacle). Runs from every demo start and
+// from random starts near them, optionally with a push, and reports convergence, clearance
+// from the box, limit checks, faults, cycle statistics and bus load.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bmds/firmware_sim/katana_setup.hpp"
+#include "bmds/firmware_sim/katana_task.hpp"
+#include "bmds/firmware_sim/velocity_fields.hpp"
+#include "bmds/firmware_sim/virtual_rig.hpp"
+#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/trainer/model_file.hpp"
+#include "bmds/trainer/packed_model.hpp"
+#include "cli_args.hpp"
+
+using namespace bmds::fw;
+using Joints = std::array<double, katana::kJoints>;
+
+static const char kUsage[] =
+    "usage: bmds_katana_sim --demos DEMOS.csv [--model MODEL.json] [--random-starts N]\n"
+    "                       [--seed S] [--push JOINT,AT_S,RAD] [--duration-s S]\n"
+    "                       [--tolerance-m M] [--clearance-m M] [--trace FILE.log]\n"
+    "                       [--paths FILE.csv]\n"
+    "  Without --model: a linear joint-space attractor to the demos' end (obstacle-blind).\n"
+    "  Exit 0 when every run converged within the tolerance, kept the clearance, commanded\n"
+    "  nothing outside the limits and raised no fault; 1 otherwise; 2 for bad input.\n";
+
+namespace {
+
+/// First sample of every demo and the common end, from the project CSV (demo,t,x1..x6,...).
+void read_demo_starts(const cli::Args& args, const std::string& path, std::vector<Joints>& starts,
+                      Joints& end) {
+  std::ifstream in(path);
+  if (!in) args.die(path + ": cannot open");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("demo,t,x1,x2,x3,x4,x5,x6", 0) != 0)
+    args.die(path + ":1: header must start with demo,t,x1,...,x6");
+  int line_no = 1;
+  std::string last_demo;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    std::stringstream ss(line);
+    std::string demo, field;
+    std::getline(ss, demo, ',');
+    std::getline(ss, field, ',');  // t
+    Joints q{};
+    for (int j = 0; j < katana::kJoints; ++j) {
+      if (!std::getline(ss, field, ','))
+        args.die(path + ":" + std::to_string(line_no) + ": missing x" + std::to_string(j + 1));
+      char* e = nullptr;
+      q[static_cast<std::size_t>(j)] = std::strtod(field.c_str(), &e);
+      if (e == field.c_str() || *e != '\0' || !std::isfinite(q[static_cast<std::size_t>(j)]))
+        args.die(path + ":" + std::to_string(line_no) + ": x" + std::to_string(j + 1) +
+                 " is not a finite number");
+    }
+    if (demo != last_demo) starts.push_back(q);
+    last_demo = demo;
+    end = q;
+  }
+  if (starts.empty()) args.die(path + ": no demonstrations");
+}
+
+struct RunResult {
+  bool converged = false;
+  double final_error_m = 0, min_clearance_m = 1e9, settle_s = -1;
+  std::uint64_t violations = 0, late = 0, resyncs = 0, cycles = 0;
+  double bus_load = 0;
+  std::string fault;
+};
+
+template <typename Field>
+RunResult run_one(const Field& field, const Joints& start, const katana::Task& task,
+                  const cli::Args& args, bool keep_trace, std::string* trace_text,
+                  std::string* paths, int run_index) {
+  ServoParams servos[katana::kJoints];
+  for (int j = 0; j < katana::kJoints; ++j)
+    servos[j] = katana::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
+  RigOptions options;
+  options.seed = static_cast<std::uint64_t>(args.number("seed", 1));
+  const double duration_s = args.number("duration-s", 8.0);
+  options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
+  VirtualRig<katana::kJoints, Field> rig(options, servos, katana::controller_config(), field);
+  if (args.has("push")) {
+    const std::vector<double> p = args.numbers("push", 3);
+    const int joint = static_cast<int>(p[0]);
+    if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
+    rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 0});
+  }
+  const double tolerance_m = args.number("tolerance-m", 0.01);
+  RunResult r;
+  char buf[160];
+  rig.run_until(static_cast<std::uint64_t>(duration_s * 1e6), [&](std::uint64_t t) {
+    if (t % 10000 != 0) return;  // sample the arm every 10 ms
+    double q[katana::kJoints];
+    rig.angles(q);
+    const double clearance = katana::clearance_m(task, q);
+    r.min_clearance_m = std::fmin(r.min_clearance_m, clearance);
+    const Eigen::Vector3d tool = katana::forward(q).tool;
+    const double error = (tool - task.target_m).norm();
+    if (error > tolerance_m)
+      r.settle_s = -1;
+    else if (r.settle_s < 0)
+      r.settle_s = static_cast<double>(t) * 1e-6;
+    if (paths != nullptr) {
+      std::snprintf(buf, sizeof buf, "%d,%.3f,%.6f,%.6f,%.6f,%.6f\n", run_index,
+                    static_cast<double>(t) * 1e-6, tool.x(), tool.y(), tool.z(), clearance);
+      *paths += buf;
+    }
+  });
+  double q[katana::kJoints];
+  rig.angles(q);
+  r.final_error_m = (katana::forward(q).tool - task.target_m).norm();
+  r.converged = r.final_error_m <= tolerance_m;
+  r.violations = rig.monitor().violations();
+  r.late = rig.controller().stats().late_feedback;
+  r.resyncs = rig.controller().stats().resyncs;
+  r.cycles = rig.controller().stats().cycles;
+  r.bus_load = static_cast<double>(rig.bus().stats().busy_ns) / (duration_s * 1e9);
+  if (rig.controller().fault().reason != ControllerFault::kNone) {
+    char text[256];
+    rig.controller().describe_fault(text, sizeof text);
+    r.fault = text;
+  }
+  if (keep_trace && trace_text != nullptr) *trace_text = rig.trace()->to_candump("vcan0");
+  return r;
+}
+
+template <typename Field>
+int run_all(const Field& field, const std::vector<Joints>& starts, int demo_count,
+            const katana::Task& task, const cli::Args& args) {
+  const double clearance_required = args.number("clearance-m", 0.02);
+  std::string trace_text, paths = "run,t,x,y,z,clearance\n";
+  int failures = 0;
+  double worst_clearance = 1e9, worst_error = 0, load = 0;
+  std::uint64_t late = 0, cycles = 0;
+  std::printf("%-4s %-7s %9s %10s %8s %9s %6s  %s\n", "run", "start", "error.m", "clear.m",
+              "settle.s", "viol", "late", "fault");
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const bool first = i == 0;
+    const RunResult r =
+        run_one(field, starts[i], task, args, first && args.has("trace"), &trace_text,
+                args.has("paths") ? &paths : nullptr, static_cast<int>(i + 1));
+    const bool ok = r.converged && r.min_clearance_m >= clearance_required && r.violations == 0 &&
+                    r.fault.empty();
+    failures += ok ? 0 : 1;
+    worst_clearance = std::fmin(worst_clearance, r.min_clearance_m);
+    worst_error = std::fmax(worst_error, r.final_error_m);
+    load = std::fmax(load, r.bus_load);
+    late += r.late;
+    cycles += r.cycles;
+    std::printf("%-4zu %-7s %9.4f %10.4f %8.2f %9llu %6llu  %s%s\n", i + 1,
+                static_cast<int>(i) < demo_count ? "demo" : "random", r.final_error_m,
+                r.min_clearance_m, r.settle_s, static_cast<unsigned long long>(r.violations),
+                static_cast<unsigned long long>(r.late), r.fault.empty() ? "-" : r.fault.c_str(),
+                ok ? "" : "   <- FAIL");
+  }
+  if (args.has("trace")) bmds::trainer::write_file_atomically(args.text("trace", ""), trace_text);
+  if (args.has("paths")) bmds::trainer::write_file_atomically(args.text("paths", ""), paths);
+  std::printf(
+      "summary: %zu runs, %d failed; worst final error %.4f m (tolerance %.3f m), worst "
+      "clearance %.4f m (required %.3f m)\n",
+      starts.size(), failures, worst_error, args.number("tolerance-m", 0.01), worst_clearance,
+      clearance_required);
+  std::printf(
+      "summary: %llu control cycles at 1 kHz, %llu late feedback samples, bus load %.1f %%\n",
+      static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(late), 100.0 * load);
+  if (args.has("trace"))
+    std::printf("trace (run 1, candump log): %s\n", args.text("trace", "").c_str());
+  if (args.has("paths")) std::printf("tool paths (CSV): %s\n", args.text("paths", "").c_str());
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cli::Args args(argc, argv,
+                 {"demos", "model", "random-starts", "seed", "push", "duration-s", "tolerance-m",
+                  "clearance-m", "trace", "paths"},
+                 kUsage);
+  if (!args.has("demos")) args.die("--demos is required");
+  const double duration_s = args.number("duration-s", 8.0);
+  if (!(duration_s > 0 && duration_s <= 120)) args.die("--duration-s must be within 0..120");
+  const double random_starts = args.number("random-starts", 20);
+  if (random_starts < 0 || random_starts > 1000) args.die("--random-starts must be 0..1000");
+  std::vector<Joints> starts;
+  Joints end{};
+  read_demo_starts(args, args.text("demos", ""), starts, end);
+  const int demo_count = static_cast<int>(starts.size());
+  DeterministicRng rng(static_cast<std::uint64_t>(args.number("seed", 1)) + 1000);
+  for (int i = 0; i < static_cast<int>(random_starts); ++i) {
+    Joints q = starts[static_cast<std::size_t>(i % demo_count)];
+    for (int j = 0; j < katana::kJoints; ++j) {
+      double& v = q[static_cast<std::size_t>(j)];
+      v = std::fmin(std::fmax(v + rng.uniform(-0.05, 0.05), katana::kMinAngleRad[j] + 0.05),
+                    katana::kMaxAngleRad[j] - 0.05);
+    }
+    starts.push_back(q);
+  }
+  const katana::Task task;
+  std::printf("katana scenario: %d demo starts + %d random starts, %.1f s each\n", demo_count,
+              static_cast<int>(random_starts), duration_s);
+  try {
+    if (args.has("model")) {
+      const bmds::trainer::ModelFile model = bmds::trainer::read_model_file(args.text("model", ""));
+      if (model.dim != katana::kJoints)
+        args.die(args.text("model", "") + ": dim is " + std::to_string(model.dim) +
+                 ", the Katana scenario needs 6 (joint space)");
+      const bmds::trainer::PackedModel packed =
+          bmds::trainer::pack_model(model.target, model.gaussians, model.delta);
+      // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
+      // dynamic view, with the fixed-size vectors a generated header has.
+      using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::trainer::kTrainerMaxK>;
+      const bmds::trainer::TrainerView dynamic_view = packed.view();
+      const KatanaView view{
+          dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
+          dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,
+          dynamic_view.normal,   dynamic_view.log_delta_k};
+      std::printf("model %s: %d Gaussians\n", args.text("model", "").c_str(), view.num_gaussians);
+      ModelViewField<KatanaView> field;
+      field.view = &view;
+      return run_all(field, starts, demo_count, task, args);
+    }
+    LinearAttractorField<katana::kJoints> field;
+    for (int j = 0; j < katana::kJoints; ++j)
+      field.target_rad[j] = end[static_cast<std::size_t>(j)];
+    field.gain_per_s = 1.5;
+    std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
+    return run_all(field, starts, demo_count, task, args);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bmds_katana_sim: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,91 @@
+// bmds_servo_sim: the six Katana-like servo nodes on a SocketCAN interface, in wall-clock time
+// (one socket per node, as six separate controllers on the bus would have).
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "bmds/firmware_sim/katana_setup.hpp"
+#include "bmds/firmware_sim/socketcan_port.hpp"
+#include "bmds/firmware_sim/wall_clock.hpp"
+#include "cli_args.hpp"
+
+using namespace bmds::fw;
+
+static const char kUsage[] =
+    "usage: bmds_servo_sim --iface IFACE [--duration-s S] [--start q1,...,q6] [--tick-us US]\n"
+    "                      [--push JOINT,AT_S,RAD] [--silent-after-s S] [--watchdog-ms MS]\n"
+    "  Simulates the six joint servos of the Katana-like arm on IFACE (vcan0, can0).\n"
+    "  --silent-after-s: all nodes stop sending and receiving at S (a node failure).\n";
+
+int main(int argc, char** argv) {
+  cli::Args args(
+      argc, argv,
+      {"iface", "duration-s", "start", "tick-us", "push", "silent-after-s", "watchdog-ms"}, kUsage);
+  if (!args.has("iface")) args.die("--iface is required");
+  const std::string iface = args.text("iface", "");
+  const double duration_s = args.number("duration-s", 5.0);
+  const double tick = args.number("tick-us", 200.0);
+  if (tick < 10 || tick > 10000) args.die("--tick-us must be within 10..10000");
+  std::vector<double> start(katana::kJoints, 0.0);
+  if (args.has("start")) start = args.numbers("start", katana::kJoints);
+  const double silent_after_s = args.number("silent-after-s", duration_s + 1.0);
+  if (duration_s <= 0 || duration_s > 86400) args.die("--duration-s must be within 0..86400");
+  if (silent_after_s < 0 || silent_after_s > 86400)
+    args.die("--silent-after-s must be within 0..86400");
+
+  const double watchdog_ms = args.number("watchdog-ms", 20);
+  if (watchdog_ms < 1 || watchdog_ms > 10000) args.die("--watchdog-ms must be within 1..10000");
+  const std::uint64_t t0 = monotonic_us();
+  std::vector<std::unique_ptr<SocketCanPort>> ports;
+  std::vector<std::unique_ptr<ServoNode>> nodes;
+  try {
+    for (int j = 0; j < katana::kJoints; ++j) {
+      ports.push_back(std::make_unique<SocketCanPort>(iface, t0));
+      // A servo only listens to CONTROL, SYNC and COMMAND (its CAN controller's filter).
+      const std::uint32_t ids[3] = {kControlId, kSyncId, kCommandId};
+      const std::uint32_t masks[3] = {0x7FF, 0x7FF, 0x7FF};
+      ports.back()->set_filters(ids, masks, 3);
+      ServoParams params = katana::servo_params(j + 1, start[j]);
+      params.watchdog_timeout_us = static_cast<std::uint32_t>(watchdog_ms * 1000);
+      nodes.push_back(std::make_unique<ServoNode>(params, *ports.back()));
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bmds_servo_sim: %s\n", e.what());
+    return 1;
+  }
+  if (args.has("push")) {
+    const std::vector<double> p = args.numbers("push", 3);
+    const int joint = static_cast<int>(p[0]);
+    if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
+    nodes[joint - 1]->add_push(ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 0});
+  }
+  const RealtimeSetup rt = try_realtime(70);
+  std::fputs(rt.warnings.c_str(), stderr);
+  std::fprintf(stderr, "bmds_servo_sim: %s, receive buffer %d bytes%s\n", iface.c_str(),
+               ports[0]->receive_buffer_bytes(),
+               ports[0]->receive_buffer_forced() ? " (SO_RCVBUFFORCE)" : " (SO_RCVBUF)");
+
+  PeriodicTimer timer(static_cast<std::uint32_t>(tick), 0);
+  const auto end_us = static_cast<std::uint64_t>(duration_s * 1e6);
+  const auto silent_us = static_cast<std::uint64_t>(silent_after_s * 1e6);
+  for (;;) {
+    timer.wait();
+    const std::uint64_t now = monotonic_us() - t0;
+    if (now >= end_us) break;
+    if (now >= silent_us) continue;  // the nodes died: no frames in or out
+    for (auto& node : nodes) node->step(now);
+  }
+  for (int j = 0; j < katana::kJoints; ++j) {
+    const ServoNode& n = *nodes[j];
+    std::printf(
+        "servo %d: state %d fault %d angle %.4f rad commands %llu repeated %llu bad %llu "
+        "rx-overflows %llu\n",
+        j + 1, static_cast<int>(n.state()), static_cast<int>(n.fault()), n.angle_rad(),
+        static_cast<unsigned long long>(n.stats().commands_applied),
+        static_cast<unsigned long long>(n.stats().commands_repeated),
+        static_cast<unsigned long long>(n.stats().bad_frames),
+        static_cast<unsigned long long>(n.stats().rx_overflows));
+  }
+  std::printf("servo sim: overruns %llu\n", static_cast<unsigned long long>(timer.overruns()));
+  return 0;
+}
