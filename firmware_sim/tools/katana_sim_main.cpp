@@ -86,7 +86,7 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
     servos[j] = katana::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
   options.seed = static_cast<std::uint64_t>(args.number("seed", 1));
-  const double duration_s = args.number("duration-s", 8.0);
+  const double duration_s = args.number("duration-s", 10.0);
   options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
   VirtualRig<katana::kJoints, Field> rig(options, servos, katana::controller_config(), field);
   if (args.has("push")) {
@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
                   "clearance-m", "trace", "paths"},
                  kUsage);
   if (!args.has("demos")) args.die("--demos is required");
-  const double duration_s = args.number("duration-s", 8.0);
+  const double duration_s = args.number("duration-s", 10.0);
   if (!(duration_s > 0 && duration_s <= 120)) args.die("--duration-s must be within 0..120");
   const double random_starts = args.number("random-starts", 20);
   if (random_starts < 0 || random_starts > 1000) args.die("--random-starts must be 0..1000");

@@ -14,13 +14,45 @@ using namespace bmds::fw;
 static const char kUsage[] =
     "usage: bmds_servo_sim --iface IFACE [--duration-s S] [--start q1,...,q6] [--tick-us US]\n"
     "                      [--push JOINT,AT_S,RAD] [--silent-after-s S] [--watchdog-ms MS]\n"
+    "                      [--corrupt-at-s S]\n"
     "  Simulates the six joint servos of the Katana-like arm on IFACE (vcan0, can0).\n"
-    "  --silent-after-s: all nodes stop sending and receiving at S (a node failure).\n";
+    "  --silent-after-s: all nodes stop sending and receiving at S (a node failure).\n"
+    "  --corrupt-at-s: the first FEEDBACK of node 1 after S leaves with one payload bit flipped\n"
+    "  (a fault on the path that only the payload checksum catches).\n";
+
+namespace {
+
+/// Flips one payload bit of the first FEEDBACK sent at or after `at_us` (fault injection on a
+/// real bus, where the CAN controller's own CRC would otherwise protect the frame).
+class CorruptingPort final : public bmds::fw::CanPort {
+ public:
+  CorruptingPort(bmds::fw::CanPort& inner, std::uint64_t at_us) : inner_(inner), at_us_(at_us) {}
+  bool send(const bmds::fw::CanFrame& frame, std::uint64_t now_us) noexcept override {
+    int node = 0;
+    if (!done_ && now_us >= at_us_ &&
+        bmds::fw::classify(frame.id, &node) == bmds::fw::MessageKind::kFeedback) {
+      done_ = true;
+      bmds::fw::CanFrame bad = frame;
+      bad.data[5] = static_cast<std::uint8_t>(bad.data[5] ^ 0x04u);
+      return inner_.send(bad, now_us);
+    }
+    return inner_.send(frame, now_us);
+  }
+  bool receive(bmds::fw::RxFrame& out) noexcept override { return inner_.receive(out); }
+
+ private:
+  bmds::fw::CanPort& inner_;
+  std::uint64_t at_us_;
+  bool done_ = false;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   cli::Args args(
       argc, argv,
-      {"iface", "duration-s", "start", "tick-us", "push", "silent-after-s", "watchdog-ms"}, kUsage);
+      {"iface",        "duration-s",  "start",       "tick-us",
+                  "push",         "silent-after-s", "watchdog-ms", "corrupt-at-s"}, kUsage);
   if (!args.has("iface")) args.die("--iface is required");
   const std::string iface = args.text("iface", "");
   const double duration_s = args.number("duration-s", 5.0);
@@ -38,6 +70,8 @@ int main(int argc, char** argv) {
   const std::uint64_t t0 = monotonic_us();
   std::vector<std::unique_ptr<SocketCanPort>> ports;
   std::vector<std::unique_ptr<ServoNode>> nodes;
+  const double corrupt_at_s = args.number("corrupt-at-s", -1);
+  std::unique_ptr<CorruptingPort> corrupting;
   try {
     for (int j = 0; j < katana::kJoints; ++j) {
       ports.push_back(std::make_unique<SocketCanPort>(iface, t0));
@@ -47,7 +81,13 @@ int main(int argc, char** argv) {
       ports.back()->set_filters(ids, masks, 3);
       ServoParams params = katana::servo_params(j + 1, start[j]);
       params.watchdog_timeout_us = static_cast<std::uint32_t>(watchdog_ms * 1000);
-      nodes.push_back(std::make_unique<ServoNode>(params, *ports.back()));
+      CanPort* port = ports.back().get();
+      if (j == 0 && corrupt_at_s >= 0) {
+        corrupting = std::make_unique<CorruptingPort>(
+            *ports.back(), static_cast<std::uint64_t>(corrupt_at_s * 1e6));
+        port = corrupting.get();
+      }
+      nodes.push_back(std::make_unique<ServoNode>(params, *port));
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bmds_servo_sim: %s\n", e.what());

@@ -13,10 +13,14 @@
 
 using namespace bmds::fw;
 
-static const char kUsage[] = "usage: bmds_trace_check --log FILE [--min-cycles N]\n";
+static const char kUsage[] =
+    "usage: bmds_trace_check --log FILE [--min-cycles N] [--expect-bad-checksums N]\n"
+    "  --expect-bad-checksums: exactly N frames fail their payload checksum (fault-injection\n"
+    "  traces); every other check still applies.\n";
 
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv, {"log", "min-cycles"}, kUsage);
+  cli::Args args(argc, argv, {"log", "min-cycles", "expect-bad-checksums"}, kUsage);
+  const double allowed_bad = args.number("expect-bad-checksums", 0);
   if (!args.has("log")) args.die("--log is required");
   const std::string path = args.text("log", "");
   std::ifstream in(path);
@@ -27,7 +31,7 @@ int main(int argc, char** argv) {
   const double min_cycles = args.number("min-cycles", 1);
   std::string line;
   long line_no = 0, sync = 0, command = 0, feedback[kMaxJoints + 1] = {}, heartbeat = 0, fault = 0,
-       control = 0, errors = 0, bad = 0, unparsable = 0, beyond = 0, other = 0;
+       control = 0, errors = 0, bad = 0, bad_crc = 0, unparsable = 0, beyond = 0, other = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
@@ -93,7 +97,11 @@ int main(int argc, char** argv) {
         ++other;
         break;
     }
-    if (st != DecodeStatus::kOk) {
+    if (st == DecodeStatus::kBadChecksum && static_cast<double>(bad_crc) < allowed_bad) {
+      ++bad_crc;
+      std::fprintf(stderr, "%s:%ld: bad checksum (expected): %s\n", path.c_str(), line_no,
+                   line.c_str());
+    } else if (st != DecodeStatus::kOk) {
       if (bad++ < 5)
         std::fprintf(stderr, "%s:%ld: %s: %s\n", path.c_str(), line_no, to_string(st),
                      line.c_str());
@@ -106,8 +114,9 @@ int main(int argc, char** argv) {
               control, errors, other);
   std::printf("trace %s: undecodable %ld unparsable %ld commands-beyond-limits %ld\n", path.c_str(),
               bad, unparsable, beyond);
-  const bool ok =
-      bad == 0 && unparsable == 0 && beyond == 0 && static_cast<double>(sync) >= min_cycles;
+  const bool ok = bad == 0 && unparsable == 0 && beyond == 0 &&
+                  static_cast<double>(bad_crc) == allowed_bad &&
+                  static_cast<double>(sync) >= min_cycles;
   std::printf("trace %s: %s\n", path.c_str(), ok ? "OK" : "FAIL");
   return ok ? 0 : 1;
 }

@@ -15,7 +15,7 @@ echo "guest: vcan0 up: $(cat /sys/class/net/vcan0/mtu) byte MTU"
 START=0.6,0.5,1.1,0.8,-0.2,0.3
 TARGET=-0.4,0.8,0.9,1.1,0.3,0.5
 
-scenario() {  # name, controller args..., servo args after --
+scenario() {  # name, controller args..., servo args after --  (CHECK: extra trace-check args)
   name=$1
   shift
   ctl=""
@@ -37,7 +37,7 @@ scenario() {  # name, controller args..., servo args after --
   cat "/tmp/$name.servo"
   echo "guest: $name: candump lines $(wc -l < /tmp/$name.log); first:"
   head -3 "/tmp/$name.log"
-  bmds_trace_check --log "/tmp/$name.log" --min-cycles 1000
+  bmds_trace_check --log "/tmp/$name.log" --min-cycles 1000 $CHECK
   check=$?
   if [ $rc -eq 0 ] && [ $check -eq 0 ]; then
     echo "SCENARIO $name: PASS ($t0 -> $t1 s uptime)"
@@ -47,13 +47,21 @@ scenario() {  # name, controller args..., servo args after --
   fi
 }
 
-# 1. The closed loop converges over a real kernel CAN stack.
 # The guest runs under software emulation: coarser polling and looser timeouts than on metal.
+CHECK=""
 CTL="--polls-per-cycle 2 --feedback-timeout-ms 100"
 SRV="--tick-us 500 --watchdog-ms 200"
-scenario converge $CTL --duration-s 4 --tolerance-rad 0.02 -- $SRV --duration-s 4.4
+# 1. The closed loop converges over a real kernel CAN stack, also after a push of joint 1.
+scenario converge $CTL --duration-s 4 --tolerance-rad 0.02 -- $SRV --duration-s 4.4 \
+  --push 1,1.2,0.1
 # 2. The servos die mid-run (1.5 s after their start, ~1.3 s controller time): the controller
 #    detects stale feedback and stops.
-scenario silent $CTL --duration-s 2.5 --expect-fault stale --fault-after-s 1.0 -- $SRV --duration-s 2.9 --silent-after-s 1.5
+scenario silent $CTL --duration-s 2.5 --expect-fault stale --fault-after-s 1.0 -- $SRV \
+  --duration-s 2.9 --silent-after-s 1.5
+# 3. One FEEDBACK payload corrupted on its way (CAN CRC intact): checksum error, stop. The
+#    trace must hold exactly that one bad frame.
+CHECK="--expect-bad-checksums 1"
+scenario corrupt $CTL --duration-s 2.5 --expect-fault checksum --fault-after-s 1.0 -- $SRV \
+  --duration-s 2.9 --corrupt-at-s 1.5
 
 exit $failures
