@@ -48,3 +48,22 @@ if(BMDS_BUILD_BENCHMARKS)
   add_executable(bmds_can_jitter bench/can_jitter_main.cpp)
   target_link_libraries(bmds_can_jitter PRIVATE bmds::firmware_sim bmds::warnings)
 endif()
+
+# The scenario on a generated header (the shipping path): configure with
+# -DBMDS_KATANA_MODEL=/path/to/katana_model.json to build bmds_katana_sim_generated, which runs
+# the compiled-in model with `--model generated`. Needs bm_add_model (cmake/BmdsModel.cmake).
+set(BMDS_KATANA_MODEL "" CACHE FILEPATH "Trained Katana model (JSON) to compile into bmds_katana_sim_generated")
+if(BMDS_KATANA_MODEL)
+  if(NOT COMMAND bm_add_model)
+    include(BmdsModel OPTIONAL)
+  endif()
+  if(NOT COMMAND bm_add_model)
+    message(FATAL_ERROR "BMDS_KATANA_MODEL needs bm_add_model (cmake/BmdsModel.cmake, code generator)")
+  endif()
+  bm_add_model(TARGET bmds_katana_ds MODEL ${BMDS_KATANA_MODEL} SCALAR double NAME katana_ds)
+  add_executable(bmds_katana_sim_generated tools/katana_sim_main.cpp)
+  target_link_libraries(bmds_katana_sim_generated
+    PRIVATE bmds::firmware_sim bmds::trainer bmds_katana_ds bmds::warnings)
+  target_compile_definitions(bmds_katana_sim_generated PRIVATE
+    BMDS_KATANA_MODEL_HEADER="katana_ds_model.hpp" BMDS_KATANA_MODEL_NAMESPACE=katana_ds)
+endif()

@@ -20,6 +20,12 @@
 #include "bmds/trainer/packed_model.hpp"
 #include "cli_args.hpp"
 
+// Built with a generated header (firmware_sim/CMakeLists.txt, BMDS_KATANA_MODEL): `--model
+// generated` runs the compiled-in constexpr model, the shipping path.
+#if defined(BMDS_KATANA_MODEL_HEADER)
+#include BMDS_KATANA_MODEL_HEADER
+#endif
+
 using namespace bmds::fw;
 using Joints = std::array<double, katana::kJoints>;
 
@@ -28,6 +34,7 @@ static const char kUsage[] =
     "                       [--seed S] [--push JOINT,AT_S,RAD] [--duration-s S]\n"
     "                       [--tolerance-m M] [--clearance-m M] [--trace FILE.log]\n"
     "                       [--paths FILE.csv]\n"
+    "  --model generated: the model compiled in from a generated header (if built with one).\n"
     "  Without --model: a linear joint-space attractor to the demos' end (obstacle-blind).\n"
     "  Exit 0 when every run converged within the tolerance, kept the clearance, commanded\n"
     "  nothing outside the limits and raised no fault; 1 otherwise; 2 for bad input.\n";
@@ -93,6 +100,8 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
     const std::vector<double> p = args.numbers("push", 3);
     const int joint = static_cast<int>(p[0]);
     if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
+    if (!(p[1] >= 0 && p[1] <= 86400)) args.die("--push: time must be within 0..86400 s");
+    if (!(std::fabs(p[2]) <= 3.0)) args.die("--push: displacement must be within -3..3 rad");
     rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 0});
   }
   const double tolerance_m = args.number("tolerance-m", 0.01);
@@ -209,6 +218,20 @@ int main(int argc, char** argv) {
   std::printf("katana scenario: %d demo starts + %d random starts, %.1f s each\n", demo_count,
               static_cast<int>(random_starts), duration_s);
   try {
+    if (args.text("model", "") == "generated") {
+#if defined(BMDS_KATANA_MODEL_HEADER)
+      namespace model = BMDS_KATANA_MODEL_NAMESPACE;
+      static_assert(model::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
+      std::printf("generated model %s: %d Gaussians\n", model::kModelSha256, model::kNumGaussians);
+      ModelViewField<model::View> field;
+      field.view = &model::kModel;
+      return run_all(field, starts, demo_count, task, args);
+#else
+      args.die(
+          "--model generated: this build has no generated header (configure with "
+          "-DBMDS_KATANA_MODEL=model.json)");
+#endif
+    }
     if (args.has("model")) {
       const bmds::trainer::ModelFile model = bmds::trainer::read_model_file(args.text("model", ""));
       if (model.dim != katana::kJoints)

@@ -1,5 +1,6 @@
 // bmds_servo_sim: the six Katana-like servo nodes on a SocketCAN interface, in wall-clock time
 // (one socket per node, as six separate controllers on the bus would have).
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -49,10 +50,10 @@ class CorruptingPort final : public bmds::fw::CanPort {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args(
-      argc, argv,
-      {"iface",        "duration-s",  "start",       "tick-us",
-                  "push",         "silent-after-s", "watchdog-ms", "corrupt-at-s"}, kUsage);
+  cli::Args args(argc, argv,
+                 {"iface", "duration-s", "start", "tick-us", "push", "silent-after-s",
+                  "watchdog-ms", "corrupt-at-s"},
+                 kUsage);
   if (!args.has("iface")) args.die("--iface is required");
   const std::string iface = args.text("iface", "");
   const double duration_s = args.number("duration-s", 5.0);
@@ -97,6 +98,8 @@ int main(int argc, char** argv) {
     const std::vector<double> p = args.numbers("push", 3);
     const int joint = static_cast<int>(p[0]);
     if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
+    if (!(p[1] >= 0 && p[1] <= 86400)) args.die("--push: time must be within 0..86400 s");
+    if (!(std::fabs(p[2]) <= 3.0)) args.die("--push: displacement must be within -3..3 rad");
     nodes[joint - 1]->add_push(ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 0});
   }
   const RealtimeSetup rt = try_realtime(70);
