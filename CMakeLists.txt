@@ -23,6 +23,7 @@ add_subdirectory(runtime)
 add_subdirectory(trainer)
 add_subdirectory(codegen)
 add_subdirectory(apps)
+add_subdirectory(firmware_sim)
 
 if(BMDS_BUILD_TESTS)
   enable_testing()
