@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(runtime)
 add_subdirectory(trainer)
+add_subdirectory(evaluation)
 add_subdirectory(codegen)
 add_subdirectory(apps)
 add_subdirectory(firmware_sim)

@@ -139,3 +139,21 @@ bmds_add_test(test_can_katana_task SOURCES firmware_sim/test_can_katana_task.cpp
 bmds_add_test(test_can_model_field SOURCES firmware_sim/test_can_model_field.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_dbc SOURCES firmware_sim/test_can_dbc.cpp LIBS bmds::firmware_sim)
 target_compile_definitions(test_can_dbc PRIVATE BMDS_DBC_PATH="${PROJECT_SOURCE_DIR}/firmware_sim/bmds_joints.dbc")
+
+
+bmds_add_test(test_metrics SOURCES test_metrics.cpp LIBS bmds::evaluation)
+bmds_add_test(test_gmr_em SOURCES test_gmr_em.cpp LIBS bmds::evaluation)
+bmds_add_test(test_verifier SOURCES test_verifier.cpp LIBS bmds::evaluation)
+if(TARGET bmds)
+  # `bmds verify` end to end on hand-made model files (one stable, one with a spurious
+  # attractor at (-5, 2) in original coordinates).
+  add_test(NAME bmds_verify_passes_stable_model
+    COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_stable_model.json --fine-grid 0 --random 32)
+  set_tests_properties(bmds_verify_passes_stable_model PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 288/288")
+  add_test(NAME bmds_verify_flags_spurious_attractor
+    COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 32)
+  set_tests_properties(bmds_verify_flags_spurious_attractor PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL spurious attractor at \\(-4\\.99")
+endif()
+bmds_add_test(test_lwpr_dmp SOURCES test_lwpr_dmp.cpp LIBS bmds::evaluation)
+bmds_add_test(test_plots_benchmark SOURCES test_plots_benchmark.cpp LIBS bmds::evaluation)

@@ -6,5 +6,7 @@ add_executable(bmds
   codegen_command.cpp
   example_command.cpp
   train_command.cpp
+  verify_command.cpp
+  benchmark_command.cpp
 )
-target_link_libraries(bmds PRIVATE bmds::trainer bmds::codegen CLI11::CLI11 bmds::warnings)
+target_link_libraries(bmds PRIVATE bmds::trainer bmds::codegen bmds::evaluation CLI11::CLI11 bmds::warnings)

@@ -1,0 +1,82 @@
+// `bmds benchmark --lasa DIR`: Table I of the paper on the LASA dataset, every method on every
+// shape under the paper's and the LASA train/test protocol (evaluation/benchmark.hpp).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bmds/evaluation/benchmark.hpp"
+#include "bmds/evaluation/bm_trainer.hpp"
+#include "bmds/evaluation/lasa.hpp"
+#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/trainer/input_error.hpp"
+#include "commands.hpp"
+
+namespace bmds::app {
+namespace {
+
+struct BenchmarkArgs {
+  std::string lasa_dir;
+  std::string out_dir = "benchmark";
+  std::vector<std::string> shapes;
+  std::vector<std::string> methods = {"BM", "GMR-EM", "LWPR", "DMP"};
+  bool no_plots = false;
+  unsigned long seed = 1;
+  int default_k = 8;
+};
+
+int run_benchmark(const BenchmarkArgs& args) {
+  std::string dir = args.lasa_dir;
+  if (std::filesystem::is_directory(std::filesystem::path(dir) / "mat")) dir += "/mat";
+  if (!std::filesystem::is_directory(dir)) {
+    throw trainer::InputError(args.lasa_dir, 0, "--lasa", "not a folder");
+  }
+  evaluation::BenchmarkOptions o;
+  o.lasa_dir = dir;
+  o.shapes = args.shapes;
+  o.out_dir = args.out_dir;
+  o.methods = args.methods;
+  trainer::TrainParameters bm_params;  // the defaults of docs/interpretation.md
+  bm_params.seed = args.seed;
+  o.bm_trainer = evaluation::make_bm_trainer(bm_params);
+  o.default_k = args.default_k;
+  o.plots = !args.no_plots;
+  o.seed = args.seed;
+  std::filesystem::create_directories(args.out_dir);
+  const evaluation::BenchmarkResult result = evaluation::run_benchmark(o);
+  const std::filesystem::path out(args.out_dir);
+  trainer::write_file_atomically((out / "benchmark.md").string(),
+                                 evaluation::benchmark_markdown(result));
+  trainer::write_file_atomically((out / "benchmark.csv").string(),
+                                 evaluation::benchmark_csv(result));
+  std::cout << evaluation::benchmark_summary(result);
+  std::cout << "tables: " << (out / "benchmark.md").string() << ", "
+            << (out / "benchmark.csv").string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_benchmark_command(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<BenchmarkArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "benchmark",
+      "Table I on LASA: BM, GMR-EM, LWPR and DMP on every shape; paper protocol (all demos, "
+      "e_bar, size, stability) and train/test protocol (demos 1-4 / 5-7: RMSE, e_dot, DTWD). "
+      "Writes benchmark.md, benchmark.csv and plots/ into the output folder.");
+  cmd->add_option("--lasa", args->lasa_dir, "LASA folder (the mat/ folder or its parent)")
+      ->required();
+  cmd->add_option("-o,--out", args->out_dir, "output folder")->capture_default_str();
+  cmd->add_option("--shapes", args->shapes, "only these shapes (file stems)");
+  cmd->add_option("--methods", args->methods, "methods to run")->capture_default_str();
+  cmd->add_option("--default-k", args->default_k, "GMR-EM's K when BM is not run or fails")
+      ->capture_default_str();
+  cmd->add_flag("--no-plots", args->no_plots, "skip the gnuplot figures");
+  cmd->add_option("--seed", args->seed, "seed of EM, LWPR shuffling, perturbed starts")
+      ->capture_default_str();
+  cmd->callback([args, &commands] { commands.run = [args] { return run_benchmark(*args); }; });
+}
+
+}  // namespace bmds::app

@@ -1,0 +1,117 @@
+// `bmds verify MODEL.json`: the stability verifier (evaluation/verifier.hpp) on a trained model,
+// through the runtime's Eq. 10 evaluator. Exit 0 when every start converges, 1 otherwise.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bmds/evaluation/bm_model.hpp"
+#include "bmds/evaluation/lasa.hpp"
+#include "bmds/evaluation/verifier.hpp"
+#include "bmds/trainer/input_error.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
+#include "commands.hpp"
+
+namespace bmds::app {
+namespace {
+
+struct VerifyArgs {
+  std::string model;
+  std::vector<std::string> demos;
+  std::string lasa_shape;
+  std::string lasa_dir;
+  double enlarge = 0.5;
+  double dt_s = 0.0;
+  double time_limit_s = 60.0;
+  double tolerance = 0.0;
+  int grid = 16;
+  int fine_grid = 64;
+  int random_starts = 256;
+  unsigned long seed = 1;
+};
+
+// Euler with a step well inside the stability limit of the fastest local linear model
+// (|1 + dt lambda| < 1 needs dt < 2 / |lambda|; rho(A) <= |A|_F).
+double default_dt(const trainer::ModelFile& model) {
+  double fastest = 0.0;
+  for (const auto& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
+  return fastest > 0.0 ? std::min(0.05, 0.1 / fastest) : 0.01;
+}
+
+int run_verify(const VerifyArgs& args) {
+  const trainer::ModelFile file = trainer::read_model_file(args.model);
+  const evaluation::BmModel model(file);
+  trainer::Demonstrations demos;
+  if (!args.lasa_shape.empty()) {
+    std::string dir = args.lasa_dir;
+    if (dir.empty()) {
+      const auto found = evaluation::find_lasa_mat_dir();
+      if (!found)
+        throw trainer::InputError("--lasa-shape", 0, "",
+                                  "LASA folder not found: give --lasa-dir or set BMDS_LASA_DIR");
+      dir = *found;
+    }
+    demos = evaluation::read_lasa_mat(
+        (std::filesystem::path(dir) / (args.lasa_shape + ".mat")).string());
+  }
+  if (!args.demos.empty()) {  // .mat or .csv, as `bmds train` reads them
+    const auto more = trainer::load_demonstrations(args.demos, trainer::LoadOptions{});
+    demos.insert(demos.end(), more.begin(), more.end());
+  }
+  for (const auto& demo : demos) {
+    if (demo.pos.rows() != file.dim) {
+      throw trainer::InputError(demo.source, 0, "pos", "dimension differs from the model's");
+    }
+  }
+  evaluation::VerifyOptions o;
+  const char* box_source = demos.empty() ? "model" : "demonstrations";
+  o.box = evaluation::enlarge(
+      demos.empty() ? evaluation::model_box(file) : evaluation::demos_box(demos), args.enlarge);
+  o.target = file.target;
+  o.dt_s = args.dt_s > 0.0 ? args.dt_s : default_dt(file);
+  o.time_limit_s = args.time_limit_s;
+  o.tolerance = args.tolerance;
+  o.coarse_grid = args.grid;
+  o.fine_grid = args.fine_grid;
+  o.random_starts = args.random_starts;
+  o.seed = args.seed;
+  std::cout << "bmds verify " << args.model << ": K = " << model.size() << ", d = " << file.dim
+            << ", box from the " << box_source << " enlarged by " << 100.0 * args.enlarge << "%\n";
+  const evaluation::VerifyReport report = evaluation::verify(model, o);
+  std::cout << evaluation::format_report(report, o);
+  return report.passed() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, Commands& commands) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "verify",
+      "Stability verifier: integrates the model (runtime Eq. 10 evaluator, explicit Euler) from a "
+      "16x16 and a 64x64 grid and from random starts over the demonstrations' bounding box "
+      "enlarged by 50%; reports convergence, spurious attractors, limit cycles and the slowest "
+      "start. Exit 1 if any start fails.");
+  cmd->add_option("model", args->model, "model file (bmds-model JSON)")->required();
+  cmd->add_option("--demos", args->demos, "demonstration files (.mat, .csv) giving the box");
+  cmd->add_option("--lasa-shape", args->lasa_shape, "LASA shape name giving the box (e.g. GShape)");
+  cmd->add_option("--lasa-dir", args->lasa_dir, "LASA mat/ folder (default: $BMDS_LASA_DIR)");
+  cmd->add_option("--enlarge", args->enlarge, "box growth, fraction of its size")
+      ->capture_default_str();
+  cmd->add_option("--dt", args->dt_s, "Euler step [s] (default: 0.1 / max |A^k|_F, at most 0.05)");
+  cmd->add_option("--time-limit", args->time_limit_s, "per start [s]")->capture_default_str();
+  cmd->add_option("--tolerance", args->tolerance,
+                  "convergence radius around the target (default: 1e-3 of the box diagonal)");
+  cmd->add_option("--grid", args->grid, "coarse grid per axis (d <= 2)")->capture_default_str();
+  cmd->add_option("--fine-grid", args->fine_grid, "fine grid per axis (d = 2; 0 skips)")
+      ->capture_default_str();
+  cmd->add_option("--random", args->random_starts, "random starts in the box")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the random starts")->capture_default_str();
+  cmd->callback([args, &commands] { commands.run = [args] { return run_verify(*args); }; });
+}
+
+}  // namespace bmds::app

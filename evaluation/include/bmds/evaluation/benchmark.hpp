@@ -1,0 +1,63 @@
+// The Table I benchmark on LASA: every method on every shape under two protocols.
+//   paper:      train on all demos; e_bar of Eq. 3 (both forms) on the demo points, model size,
+//               parameters, verifier pass rate on a 16x16 grid over the enlarged box
+//   train/test: train on demos 1-4, test on 5-7, every second sample (the LASA group's SEDS
+//               evaluation); velocity RMSE (mean of norms / sqrt d), e_dot and cumulative DTW
+//               distance of roll-outs from the demos' starts, on train and test; K
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bmds/evaluation/motion_model.hpp"
+
+namespace bmds::evaluation {
+
+/// The seam to the BM trainer (bm_trainer.hpp): learns a BM model from demos; throws a
+/// std::runtime_error when training fails.
+using BmTrainer = std::function<std::unique_ptr<MotionModel>(const trainer::Demonstrations&)>;
+
+struct BenchmarkOptions {
+  std::string lasa_dir;             ///< folder of LASA .mat files
+  std::vector<std::string> shapes;  ///< empty: every .mat in lasa_dir
+  std::string out_dir;  ///< plots/ and models/ (BM model files, paper protocol); empty: neither
+  std::vector<std::string> methods = {"BM", "GMR-EM", "LWPR", "DMP"};
+  BmTrainer bm_trainer;  ///< empty: no BM rows; GMR-EM then uses default_k
+  int default_k = 8;     ///< GMR-EM's K when BM gives none (the paper's BM mean)
+  int verify_grid = 16;
+  bool plots = true;
+  std::uint64_t seed = 1;
+};
+
+/// One method on one shape under one protocol. NaN marks a metric that does not apply.
+struct BenchmarkRow {
+  std::string protocol, shape, method;
+  int size = 0, parameters = 0;
+  double train_time_s = 0.0;
+  double ebar = 0.0, ebar_root_of_mean = 0.0;  // paper
+  double ebar_moving = 0.0;        ///< e_bar over the samples moving at >= 1% of the peak speed
+  double verified_fraction = 0.0;  // paper
+  double sea = 0.0, frechet = 0.0, dtw_per_length = 0.0;  // paper, mean over demos
+  double rmse_train = 0.0, rmse_test = 0.0, edot_train = 0.0, edot_test = 0.0;  // train/test
+  double dtwd_train = 0.0, dtwd_test = 0.0;                                     // train/test
+};
+
+struct BenchmarkResult {
+  std::vector<BenchmarkRow> rows;
+  std::vector<std::string> notes;  ///< e.g. "Sine, paper: BM training failed: ..."
+
+  double run_time_s = 0.0;
+};
+
+BenchmarkResult run_benchmark(const BenchmarkOptions& options);
+
+/// Markdown tables (per shape, plus means) and a CSV with one line per row.
+std::string benchmark_markdown(const BenchmarkResult& result);
+std::string benchmark_csv(const BenchmarkResult& result);
+/// One line per method and protocol: the means over shapes.
+std::string benchmark_summary(const BenchmarkResult& result);
+
+}  // namespace bmds::evaluation
