@@ -1,5 +1,6 @@
 #include "bmds/evaluation/benchmark.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -205,6 +206,12 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
         EbarWeights moving;
         moving.min_speed = 0.01 * vel.colwise().norm().maxCoeff();
         row.ebar_moving = ebar_mean_of_roots(vel, pred, moving);
+        if (const auto* bm = dynamic_cast<const BmModel*>(f.model.get())) {
+          const auto& report = bm->file().report;  // the trainer's e_bar on its aligned samples
+          if (report.contains("e_bar") && report.at("e_bar").is_number()) {
+            row.ebar_trainer = report.at("e_bar").get<double>();
+          }
+        }
         const PathMetrics pm = path_metrics(*f.model, subsample(demos, 2), target, tolerance, true);
         row.sea = pm.sea;
         row.frechet = pm.frechet;
@@ -334,6 +341,20 @@ double mean_of(const BenchmarkResult& r, const std::string& protocol, const std:
   return n > 0 ? sum / n : kNaN;
 }
 
+// Medians too: a few diverging roll-outs (GMR-EM, LWPR) set the means of path metrics.
+template <typename Get>
+double median_of(const BenchmarkResult& r, const std::string& protocol, const std::string& method,
+                 Get get) {
+  std::vector<double> values;
+  for (const auto& row : r.rows) {
+    if (row.protocol == protocol && row.method == method) values.push_back(get(row));
+  }
+  if (values.empty()) return kNaN;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 }  // namespace
 
 std::string benchmark_markdown(const BenchmarkResult& r) {
@@ -409,6 +430,14 @@ std::string benchmark_markdown(const BenchmarkResult& r) {
        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.train_time_s; }), 3)
        << " |\n";
   }
+  const double trainer_ebar =
+      mean_of(r, "paper", "BM", [](const BenchmarkRow& x) { return x.ebar_trainer; });
+  if (!std::isnan(trainer_ebar)) {
+    md << "\nBM's own e_bar (training report, on the trainer's aligned and trimmed samples), mean "
+          "over shapes: "
+       << fmt(trainer_ebar) << " (paper, Table I: BM 0.1887, GMR-EM 0.1538, LWPR 0.2013, DMP "
+       << "1.6809).\n";
+  }
   if (!r.notes.empty()) {
     md << "\nNotes:\n";
     for (const auto& n : r.notes) md << "- " << n << "\n";
@@ -426,27 +455,35 @@ std::string benchmark_markdown(const BenchmarkResult& r) {
          << fmt(row->dtwd_test, 0) << " | " << row->size << " |\n";
     }
   }
-  md << "\n### Train/test protocol, means over shapes (LASA's stored SEDS results over 26 "
+  md << "\n### Train/test protocol, means and medians over shapes (LASA's stored SEDS results over "
+        "26 "
         "shapes: RMSE 3.58 / 6.34, e_dot 0.066 / 0.099, DTWD 2782 / 3954, K 5.7)\n\n"
         "| method | RMSE train | RMSE test | e_dot train | e_dot test | DTWD train | DTWD test | "
         "size |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& m : methods) {
-    const std::string p = "train/test";
-    md << "| " << m << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.rmse_train; }), 2) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.rmse_test; }), 2) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.edot_train; }), 3) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.edot_test; }), 3) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_train; }), 0) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_test; }), 0) << " | "
-       << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return double(x.size); }), 1) << " |\n";
-  }
+  const auto stat_rows = [&](const char* label, auto stat) {
+    for (const auto& m : methods) {
+      const std::string p = "train/test";
+      md << "| " << m << " (" << label << ") | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.rmse_train; }), 2) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.rmse_test; }), 2) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.edot_train; }), 3) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.edot_test; }), 3) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_train; }), 0) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_test; }), 0) << " | "
+         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return double(x.size); }), 1) << " |\n";
+    }
+  };
+  stat_rows("mean", [](const BenchmarkResult& res, const std::string& p, const std::string& m,
+                       auto get) { return mean_of(res, p, m, get); });
+  stat_rows("median", [](const BenchmarkResult& res, const std::string& p, const std::string& m,
+                         auto get) { return median_of(res, p, m, get); });
   return md.str();
 }
 
 std::string benchmark_csv(const BenchmarkResult& r) {
   std::ostringstream csv;
   csv << "protocol,shape,method,size,parameters,train_time_s,ebar,ebar_root_of_mean,ebar_moving,"
+         "ebar_trainer,"
          "verified_fraction,sea,frechet,dtw_per_length,rmse_train,rmse_test,edot_train,"
          "edot_test,dtwd_train,dtwd_test\n";
   csv << std::setprecision(9);
@@ -454,11 +491,11 @@ std::string benchmark_csv(const BenchmarkResult& r) {
   for (const auto& row : r.rows) {
     csv << row.protocol << "," << row.shape << "," << row.method << "," << row.size << ","
         << row.parameters << "," << num(row.train_time_s) << "," << num(row.ebar) << ","
-        << num(row.ebar_root_of_mean) << "," << num(row.ebar_moving) << ","
-        << num(row.verified_fraction) << "," << num(row.sea) << "," << num(row.frechet) << ","
-        << num(row.dtw_per_length) << "," << num(row.rmse_train) << "," << num(row.rmse_test) << ","
-        << num(row.edot_train) << "," << num(row.edot_test) << "," << num(row.dtwd_train) << ","
-        << num(row.dtwd_test) << "\n";
+        << num(row.ebar_root_of_mean) << "," << num(row.ebar_moving) << "," << num(row.ebar_trainer)
+        << "," << num(row.verified_fraction) << "," << num(row.sea) << "," << num(row.frechet)
+        << "," << num(row.dtw_per_length) << "," << num(row.rmse_train) << "," << num(row.rmse_test)
+        << "," << num(row.edot_train) << "," << num(row.edot_test) << "," << num(row.dtwd_train)
+        << "," << num(row.dtwd_test) << "\n";
   }
   return csv.str();
 }
@@ -468,8 +505,12 @@ std::string benchmark_summary(const BenchmarkResult& r) {
   for (const auto& m : methods_of(r)) {
     out << "paper      " << m << ": e_bar "
         << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar; })) << ", e_bar* "
-        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_moving; }))
-        << ", size "
+        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_moving; }));
+    if (m == "BM") {
+      out << ", trainer's e_bar "
+          << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_trainer; }));
+    }
+    out << ", size "
         << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return double(x.size); }), 1)
         << ", stable starts "
         << fmt(100.0 * mean_of(r, "paper", m,

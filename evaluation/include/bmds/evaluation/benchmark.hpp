@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,7 +38,8 @@ struct BenchmarkRow {
   std::string protocol, shape, method;
   int size = 0, parameters = 0;
   double train_time_s = 0.0;
-  double ebar = 0.0, ebar_root_of_mean = 0.0;  // paper
+  double ebar = 0.0, ebar_root_of_mean = 0.0;                      // paper
+  double ebar_trainer = std::numeric_limits<double>::quiet_NaN();  ///< BM: the report's e_bar
   double ebar_moving = 0.0;        ///< e_bar over the samples moving at >= 1% of the peak speed
   double verified_fraction = 0.0;  // paper
   double sea = 0.0, frechet = 0.0, dtw_per_length = 0.0;  // paper, mean over demos
