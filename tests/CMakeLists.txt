@@ -154,6 +154,10 @@ if(TARGET bmds)
     COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 32)
   set_tests_properties(bmds_verify_flags_spurious_attractor PROPERTIES
     PASS_REGULAR_EXPRESSION "FAIL spurious attractor at \\(-4\\.99")
+  # ... and says so in its exit code (1; WILL_FAIL: any non-zero status passes).
+  add_test(NAME bmds_verify_exits_nonzero_on_failure
+    COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 0)
+  set_tests_properties(bmds_verify_exits_nonzero_on_failure PROPERTIES WILL_FAIL TRUE)
 endif()
 bmds_add_test(test_lwpr_dmp SOURCES test_lwpr_dmp.cpp LIBS bmds::evaluation)
 bmds_add_test(test_plots_benchmark SOURCES test_plots_benchmark.cpp LIBS bmds::evaluation)
