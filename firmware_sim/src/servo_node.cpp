@@ -6,10 +6,16 @@
 namespace bmds::fw {
 
 bool ServoNode::Queue::push(const CanFrame& f, std::uint64_t due) noexcept {
-  if (count == kQueue) return false;
+  // Full (the node was starved, e.g. a stalled process in wall-clock mode): the oldest entry is
+  // the stalest, so it goes; the newest SYNC/COMMAND is what matters now.
+  const bool room = count < kQueue;
+  if (!room) {
+    head = (head + 1) % kQueue;
+    --count;
+  }
   items[static_cast<std::size_t>((head + count) % kQueue)] = Timed{f, due};
   ++count;
-  return true;
+  return room;
 }
 
 bool ServoNode::Queue::pop_due(std::uint64_t now, CanFrame& f) noexcept {

@@ -21,7 +21,8 @@ scenario() {  # name, controller args..., servo args after --  (CHECK: extra tra
   ctl=""
   while [ "$1" != "--" ]; do ctl="$ctl $1"; shift; done
   shift
-  candump -L vcan0 > "/tmp/$name.log" &
+  # A large receive buffer (SO_RCVBUFFORCE): the default one drops frames in bursts.
+  candump -r 8388608 -L vcan0 > "/tmp/$name.log" &
   dump=$!
   bmds_servo_sim --iface vcan0 --start $START "$@" > "/tmp/$name.servo" 2>&1 &
   servo=$!

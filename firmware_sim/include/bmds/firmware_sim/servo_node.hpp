@@ -59,7 +59,7 @@ struct ServoStats {
   std::uint64_t setpoints_clamped = 0;
   std::uint64_t feedback_sent = 0;
   std::uint64_t send_failures = 0;
-  std::uint64_t rx_overflows = 0;  ///< frames lost because the receive queue was full
+  std::uint64_t rx_overflows = 0;  ///< old frames dropped because the receive queue was full
 };
 
 class ServoNode {
@@ -86,10 +86,11 @@ class ServoNode {
     CanFrame frame;
     std::uint64_t due_us;
   };
-  static constexpr int kQueue = 64;
+  static constexpr int kQueue = 128;
   struct Queue {
     std::array<Timed, kQueue> items{};
     int head = 0, count = 0;
+    /// Appends; when full, drops the oldest entry and returns false.
     bool push(const CanFrame& f, std::uint64_t due) noexcept;
     bool pop_due(std::uint64_t now, CanFrame& f) noexcept;
   };
