@@ -58,7 +58,7 @@ bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
 bmds_add_runtime_test(test_codegen SOURCES test_codegen.cpp LIBS bmds::codegen bmds_test_fixtures)
 bmds_add_runtime_test(test_runtime_properties SOURCES test_runtime_properties.cpp
   LIBS bmds::runtime bmds::trainer bmds::deterministic)
-bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp
+bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp support/allocation_counter.cpp
   LIBS bmds::runtime bmds::trainer)
 
 # Plain executables (no Catch2: it needs exceptions) for the real-time build variants.
@@ -122,7 +122,9 @@ bmds_add_test(test_can_candump SOURCES firmware_sim/test_can_candump.cpp LIBS bm
 bmds_add_test(test_can_closed_loop SOURCES firmware_sim/test_can_closed_loop.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
-bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp
+  support/allocation_counter.cpp LIBS bmds::firmware_sim)
+target_include_directories(test_can_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Replacing the global operator new/delete on top of malloc/free is what that test is about.
 target_compile_options(test_can_no_alloc PRIVATE -Wno-mismatched-new-delete)
 # The `vcan` test: real SocketCAN on Debian's kernel inside qemu (firmware_sim/vm/), one boot for

@@ -1,10 +1,8 @@
 // Zero heap allocations in 10^5 evaluations, integration steps and Stepper steps: global
 // operator new and malloc are counted (Eigen's test/nomalloc.cpp idea), with a positive control
 // that must trip the counter.
-#include <atomic>
 #include <catch2/catch.hpp>
 #include <cstdlib>
-#include <new>
 #include <vector>
 
 #include "bmds/runtime/stepper.hpp"
@@ -13,78 +11,17 @@
 #include "chain_d2_k8_double.hpp"
 #include "chain_d6_k15_float.hpp"
 
-// The replacement operators below pair new with malloc and delete with free on purpose.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-void count() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  count();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  count();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-
-#if !defined(__SANITIZE_ADDRESS__)
-// malloc itself (Eigen's aligned_malloc and C code call it directly); glibc's __libc_malloc is
-// the real allocator. Not under ASan, which owns malloc.
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* malloc(std::size_t size) {
-  count();
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  count();
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  count();
-  return __libc_realloc(p, size);
-}
-constexpr bool kCountsMalloc = true;
-#else
-constexpr bool kCountsMalloc = false;
-#endif
+#include "support/allocation_counter.hpp"
 
 namespace {
 
 struct Counting {
-  Counting() {
-    g_allocations = 0;
-    g_counting = true;
-  }
-  ~Counting() { g_counting = false; }
-  long count() const { return g_allocations.load(); }
+  Counting() { bmds::test::start_counting_allocations(); }
+  ~Counting() { bmds::test::stop_counting_allocations(); }
+  long count() const { return bmds::test::counted_allocations(); }
 };
+
+const bool kCountsMalloc = bmds::test::counts_malloc();
 
 }  // namespace
 

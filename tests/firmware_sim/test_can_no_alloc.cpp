@@ -10,75 +10,14 @@
 
 #include "katana_rig_fixture.hpp"
 
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void note() {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  note();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  note();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-
-#if !defined(__SANITIZE_ADDRESS__)
-// glibc: the executable's malloc interposes the library's; forward to the real allocator.
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* malloc(std::size_t size) {
-  note();
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  note();
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  note();
-  return __libc_realloc(p, size);
-}
-#define BMDS_COUNTS_MALLOC 1
-#endif
+#include "support/allocation_counter.hpp"
 
 using namespace bmds::fw;
 using namespace bmds::fw::test;
 
 namespace {
 
-template <typename Body>
-long count_allocations(Body&& body) {
-  g_allocations = 0;
-  g_counting = true;
-  body();
-  g_counting = false;
-  return g_allocations.load();
-}
+using bmds::test::count_allocations;
 
 }  // namespace
 
@@ -117,13 +56,13 @@ TEST_CASE("positive controls: the counters do trip") {
     REQUIRE(v.size() == 1);
   });
   REQUIRE(vector_allocations >= 1);
-#if defined(BMDS_COUNTS_MALLOC)
-  const long malloc_allocations = count_allocations([] {
-    void* volatile p = std::malloc(64);
-    std::free(p);
-  });
-  REQUIRE(malloc_allocations == 1);
-#endif
+  if (bmds::test::counts_malloc()) {
+    const long malloc_allocations = count_allocations([] {
+      void* volatile p = std::malloc(64);
+      std::free(p);
+    });
+    REQUIRE(malloc_allocations == 1);
+  }
   // And an allocation inside a simulated cycle is seen: a trace recorder past its reserve.
   auto rig = make_rig(attractor(), 5, 0);
   rig->run_until(10000);
