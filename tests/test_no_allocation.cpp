@@ -39,7 +39,7 @@ TEST_CASE("the counter trips on allocations (positive control)") {
     CHECK(c.count() >= 1);
     CHECK(v[99] == 1.0);
   }
-  {
+  if (kCountsMalloc) {  // Eigen allocates with malloc, which only non-ASan builds count
     Counting c;
     Eigen::MatrixXd m = Eigen::MatrixXd::Identity(8, 8);
     CHECK(c.count() >= 1);

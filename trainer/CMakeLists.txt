@@ -26,7 +26,11 @@ add_library(bmds_trainer STATIC
 )
 add_library(bmds::trainer ALIAS bmds_trainer)
 target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# PUBLIC bmds::deterministic: every translation unit of a binary must see the same Eigen
+# configuration (EIGEN_DONT_VECTORIZE changes Eigen's aligned allocation, so mixing them frees
+# with the wrong allocator: ASan caught it), and the trainer must evaluate the model with the
+# same arithmetic as the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
-  PUBLIC bmds::runtime Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC bmds::runtime bmds::deterministic Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE bmds::warnings PkgConfig::MATIO)
 target_compile_features(bmds_trainer PUBLIC cxx_std_17)
