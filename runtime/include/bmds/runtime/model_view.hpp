@@ -1,7 +1,7 @@
 // The data a BM model needs at run time, as a read-only view over flat arrays.
 //
 // One layout serves both producers: the trainer packs its (dynamic-size) Gaussians into
-// std::vector storage and hands out a view, the code generator emits `inline constexpr` arrays
+// heap storage of its own and hands out a view, the code generator emits `inline constexpr` arrays
 // and a constexpr view over them. The evaluator (evaluate.hpp) only ever sees this view, so the
 // trainer certifies exactly the arithmetic that ships.
 //
