@@ -42,7 +42,6 @@ struct TrainParameters {
   std::uint64_t seed = 1;
   int restarts = 3;
   bool context_keys = false;  ///< a rejected pair becomes untried again when a neighbour changes
-  int threads = 1;  ///< reserved; training is single-threaded and deterministic
 };
 
 }  // namespace bmds::trainer
