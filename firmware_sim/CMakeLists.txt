@@ -13,6 +13,7 @@ add_library(bmds_firmware_sim STATIC
   src/katana_setup.cpp
   src/katana_task.cpp
   src/socketcan_port.cpp
+  src/bus_paced.cpp
   src/wall_clock.cpp
 )
 add_library(bmds::firmware_sim ALIAS bmds_firmware_sim)

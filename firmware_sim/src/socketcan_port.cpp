@@ -4,6 +4,7 @@
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
+#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -68,7 +69,7 @@ SocketCanPort::SocketCanPort(const std::string& iface, std::uint64_t epoch_us,
 
 void SocketCanPort::set_filters(const std::uint32_t* ids, const std::uint32_t* masks, int count) {
   can_filter filters[16];
-  if (count < 1 || count > 16) throw std::runtime_error("SocketCAN: 1..16 filters");
+  if (count < 0 || count > 16) throw std::runtime_error("SocketCAN: 0..16 filters");
   for (int i = 0; i < count; ++i) {
     filters[i].can_id = ids[i] & CAN_SFF_MASK;
     // Match base frames only: the EFF and RTR flags must be clear.
@@ -78,6 +79,13 @@ void SocketCanPort::set_filters(const std::uint32_t* ids, const std::uint32_t* m
                    static_cast<socklen_t>(sizeof(can_filter) * static_cast<unsigned>(count))) != 0)
     throw std::runtime_error(std::string("SocketCAN: setsockopt(CAN_RAW_FILTER): ") +
                              std::strerror(errno));
+}
+
+bool SocketCanPort::wait_readable(int timeout_ms) noexcept {
+  pollfd p{};
+  p.fd = fd_;
+  p.events = POLLIN;
+  return ::poll(&p, 1, timeout_ms < 0 ? 0 : timeout_ms) > 0 && (p.revents & POLLIN) != 0;
 }
 
 SocketCanPort::~SocketCanPort() {

@@ -1,10 +1,13 @@
-// bmds_servo_sim: the six Katana-like servo nodes on a SocketCAN interface, in wall-clock time
-// (one socket per node, as six separate controllers on the bus would have).
+// bmds_servo_sim: the six Katana-like servo nodes on a SocketCAN interface, one socket per node
+// as six separate controllers on the bus would have. Two clocks: wall (each node polls its own
+// socket every --tick-us) and paced (bus_paced.hpp: virtual time from the SYNCs seen; one
+// socket receives for all nodes, so that every node sees every frame at the same virtual time).
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
+#include "bmds/firmware_sim/bus_paced.hpp"
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/socketcan_port.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
@@ -15,11 +18,14 @@ using namespace bmds::fw;
 static const char kUsage[] =
     "usage: bmds_servo_sim --iface IFACE [--duration-s S] [--start q1,...,q6] [--tick-us US]\n"
     "                      [--push JOINT,AT_S,RAD] [--silent-after-s S] [--watchdog-ms MS]\n"
-    "                      [--corrupt-at-s S]\n"
+    "                      [--corrupt-at-s S] [--clock wall|paced] [--period-us US]\n"
     "  Simulates the six joint servos of the Katana-like arm on IFACE (vcan0, can0).\n"
     "  --silent-after-s: all nodes stop sending and receiving at S (a node failure).\n"
     "  --corrupt-at-s: the first FEEDBACK of node 1 after S leaves with one payload bit flipped\n"
-    "  (a fault on the path that only the payload checksum catches).\n";
+    "  (a fault on the path that only the payload checksum catches).\n"
+    "  --clock paced: virtual time, SYNC n at (n - 1) x --period-us (default 1000); prints\n"
+    "  'servo sim: ready' once listening, ends after the SYNC at --duration-s, or when the bus\n"
+    "  has been quiet for 10 s of wall-clock time. Every time above is then virtual.\n";
 
 namespace {
 
@@ -47,12 +53,62 @@ class CorruptingPort final : public bmds::fw::CanPort {
   bool done_ = false;
 };
 
+using Nodes = std::vector<std::unique_ptr<ServoNode>>;
+
+void run_wall_clock(Nodes& nodes, std::uint64_t t0, double tick_us, std::uint64_t end_us,
+                    std::uint64_t silent_us) {
+  PeriodicTimer timer(static_cast<std::uint32_t>(tick_us), 0);
+  for (;;) {
+    timer.wait();
+    const std::uint64_t now = monotonic_us() - t0;
+    if (now >= end_us) break;
+    if (now >= silent_us) continue;  // the nodes died: no frames in or out
+    for (auto& node : nodes) node->step(now);
+  }
+  std::printf("servo sim: overruns %llu\n", static_cast<unsigned long long>(timer.overruns()));
+}
+
+/// Virtual time from the SYNCs: each frame reaches every node's inbox at the time the
+/// controller sent it, and the nodes run on until their answers are out.
+void run_paced(Nodes& nodes, std::vector<std::unique_ptr<InboxPort>>& inboxes, SocketCanPort& bus,
+               std::uint32_t period_us, std::uint64_t end_us, std::uint64_t silent_us) {
+  constexpr std::uint64_t kAnswerUs = 200;  // receive + transmit latency, with room
+  constexpr int kQuietMs = 10000;
+  SyncClock clock(period_us, period_us * 3 / 4);
+  std::uint64_t now = 0;
+  const auto advance = [&](std::uint64_t t) {
+    if (t <= now) return;
+    now = t;
+    for (auto& node : nodes) node->step(now);
+  };
+  std::printf("servo sim: ready\n");
+  std::fflush(stdout);
+  bool done = false;
+  while (!done) {
+    if (!bus.wait_readable(kQuietMs)) {
+      std::printf("servo sim: the bus was quiet for %d ms: ending\n", kQuietMs);
+      break;
+    }
+    RxFrame rx;
+    while (!done && bus.receive(rx)) {
+      const std::uint64_t sent = clock.sent_at_us(rx.frame);
+      done = rx.frame.id == kSyncId && sent >= end_us;
+      if (sent >= silent_us) continue;  // the nodes died: no frames in or out
+      advance(sent);
+      for (auto& inbox : inboxes) inbox->push(rx.frame, now);
+      advance(now + kAnswerUs);
+    }
+  }
+  std::printf("servo sim: paced: %llu SYNCs seen, virtual time %.3f s\n",
+              static_cast<unsigned long long>(clock.syncs()), static_cast<double>(now) * 1e-6);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   cli::Args args(argc, argv,
                  {"iface", "duration-s", "start", "tick-us", "push", "silent-after-s",
-                  "watchdog-ms", "corrupt-at-s"},
+                  "watchdog-ms", "corrupt-at-s", "clock", "period-us"},
                  kUsage);
   if (!args.has("iface")) args.die("--iface is required");
   const std::string iface = args.text("iface", "");
@@ -66,26 +122,41 @@ int main(int argc, char** argv) {
   if (silent_after_s < 0 || silent_after_s > 86400)
     args.die("--silent-after-s must be within 0..86400");
 
+  const std::string clock = args.text("clock", "wall");
+  if (clock != "wall" && clock != "paced") args.die("--clock must be wall or paced");
+  const bool paced = clock == "paced";
+  const double period = args.number("period-us", 1000);
+  if (period < 250 || period > 100000) args.die("--period-us must be within 250..100000");
   const double watchdog_ms = args.number("watchdog-ms", 20);
   if (watchdog_ms < 1 || watchdog_ms > 10000) args.die("--watchdog-ms must be within 1..10000");
   const std::uint64_t t0 = monotonic_us();
   std::vector<std::unique_ptr<SocketCanPort>> ports;
-  std::vector<std::unique_ptr<ServoNode>> nodes;
+  std::vector<std::unique_ptr<InboxPort>> inboxes;
+  std::unique_ptr<SocketCanPort> bus;
+  Nodes nodes;
   const double corrupt_at_s = args.number("corrupt-at-s", -1);
   std::unique_ptr<CorruptingPort> corrupting;
+  // A servo only listens to CONTROL, SYNC and COMMAND (its CAN controller's filter).
+  const std::uint32_t ids[3] = {kControlId, kSyncId, kCommandId};
+  const std::uint32_t masks[3] = {0x7FF, 0x7FF, 0x7FF};
   try {
+    if (paced) {
+      bus = std::make_unique<SocketCanPort>(iface, t0);
+      bus->set_filters(ids, masks, 3);
+    }
     for (int j = 0; j < katana::kJoints; ++j) {
       ports.push_back(std::make_unique<SocketCanPort>(iface, t0));
-      // A servo only listens to CONTROL, SYNC and COMMAND (its CAN controller's filter).
-      const std::uint32_t ids[3] = {kControlId, kSyncId, kCommandId};
-      const std::uint32_t masks[3] = {0x7FF, 0x7FF, 0x7FF};
-      ports.back()->set_filters(ids, masks, 3);
+      ports.back()->set_filters(ids, masks, paced ? 0 : 3);  // paced: receives through `bus`
       ServoParams params = katana::servo_params(j + 1, start[j]);
       params.watchdog_timeout_us = static_cast<std::uint32_t>(watchdog_ms * 1000);
       CanPort* port = ports.back().get();
+      if (paced) {
+        inboxes.push_back(std::make_unique<InboxPort>(*port));
+        port = inboxes.back().get();
+      }
       if (j == 0 && corrupt_at_s >= 0) {
-        corrupting = std::make_unique<CorruptingPort>(
-            *ports.back(), static_cast<std::uint64_t>(corrupt_at_s * 1e6));
+        corrupting =
+            std::make_unique<CorruptingPort>(*port, static_cast<std::uint64_t>(corrupt_at_s * 1e6));
         port = corrupting.get();
       }
       nodes.push_back(std::make_unique<ServoNode>(params, *port));
@@ -104,22 +175,18 @@ int main(int argc, char** argv) {
     nodes[joint - 1]->add_push(
         ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 50000});
   }
-  const RealtimeSetup rt = try_realtime(70);
-  std::fputs(rt.warnings.c_str(), stderr);
+  if (!paced) std::fputs(try_realtime(70).warnings.c_str(), stderr);
+  const SocketCanPort& rx_port = paced ? *bus : *ports[0];
   std::fprintf(stderr, "bmds_servo_sim: %s, receive buffer %d bytes%s\n", iface.c_str(),
-               ports[0]->receive_buffer_bytes(),
-               ports[0]->receive_buffer_forced() ? " (SO_RCVBUFFORCE)" : " (SO_RCVBUF)");
+               rx_port.receive_buffer_bytes(),
+               rx_port.receive_buffer_forced() ? " (SO_RCVBUFFORCE)" : " (SO_RCVBUF)");
 
-  PeriodicTimer timer(static_cast<std::uint32_t>(tick), 0);
   const auto end_us = static_cast<std::uint64_t>(duration_s * 1e6);
   const auto silent_us = static_cast<std::uint64_t>(silent_after_s * 1e6);
-  for (;;) {
-    timer.wait();
-    const std::uint64_t now = monotonic_us() - t0;
-    if (now >= end_us) break;
-    if (now >= silent_us) continue;  // the nodes died: no frames in or out
-    for (auto& node : nodes) node->step(now);
-  }
+  if (paced)
+    run_paced(nodes, inboxes, *bus, static_cast<std::uint32_t>(period), end_us, silent_us);
+  else
+    run_wall_clock(nodes, t0, tick, end_us, silent_us);
   for (int j = 0; j < katana::kJoints; ++j) {
     const ServoNode& n = *nodes[j];
     std::printf(
@@ -131,6 +198,5 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(n.stats().bad_frames),
         static_cast<unsigned long long>(n.stats().rx_overflows));
   }
-  std::printf("servo sim: overruns %llu\n", static_cast<unsigned long long>(timer.overruns()));
   return 0;
 }

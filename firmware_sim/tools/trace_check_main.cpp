@@ -1,7 +1,9 @@
 // bmds_trace_check: reads a candump log (candump -L, or a virtual-bus trace) of our protocol,
 // decodes every frame, and checks it: counts per message, payload checksums, COMMAND setpoints
-// within the Katana-like arm's limits. Exit 0 when the trace is clean and has at least
-// --min-cycles SYNC frames, 1 otherwise, 2 for bad arguments or an unreadable file.
+// within the Katana-like arm's limits, and that no SYNC is missing (consecutive sequence
+// numbers: the controller numbers every SYNC it sends, so a gap is a frame the trace lost).
+// Exit 0 when the trace is clean and has at least --min-cycles SYNC frames, 1 otherwise, 2 for
+// bad arguments or an unreadable file.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -31,7 +33,9 @@ int main(int argc, char** argv) {
   const double min_cycles = args.number("min-cycles", 1);
   std::string line;
   long line_no = 0, sync = 0, command = 0, feedback[kMaxJoints + 1] = {}, heartbeat = 0, fault = 0,
-       control = 0, errors = 0, bad = 0, bad_crc = 0, unparsable = 0, beyond = 0, other = 0;
+       control = 0, errors = 0, bad = 0, bad_crc = 0, unparsable = 0, beyond = 0, other = 0,
+       sync_gaps = 0;
+  int last_sync_seq = -1;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty()) continue;
@@ -54,7 +58,14 @@ int main(int argc, char** argv) {
       case MessageKind::kSync: {
         SyncMsg m;
         st = decode(f, m);
-        sync += st == DecodeStatus::kOk;
+        if (st != DecodeStatus::kOk) break;
+        ++sync;
+        if (last_sync_seq >= 0 && m.seq != static_cast<std::uint8_t>(last_sync_seq + 1)) {
+          if (sync_gaps++ < 5)
+            std::fprintf(stderr, "%s:%ld: SYNC %u follows SYNC %d\n", path.c_str(), line_no, m.seq,
+                         last_sync_seq);
+        }
+        last_sync_seq = m.seq;
         break;
       }
       case MessageKind::kCommand: {
@@ -112,9 +123,9 @@ int main(int argc, char** argv) {
   for (int n = 1; n <= kMaxJoints; ++n) std::printf(" %ld", feedback[n]);
   std::printf(" HEARTBEAT %ld FAULT %ld CONTROL %ld error-frames %ld other %ld\n", heartbeat, fault,
               control, errors, other);
-  std::printf("trace %s: undecodable %ld unparsable %ld commands-beyond-limits %ld\n", path.c_str(),
-              bad, unparsable, beyond);
-  const bool ok = bad == 0 && unparsable == 0 && beyond == 0 &&
+  std::printf("trace %s: undecodable %ld unparsable %ld commands-beyond-limits %ld sync-gaps %ld\n",
+              path.c_str(), bad, unparsable, beyond, sync_gaps);
+  const bool ok = bad == 0 && unparsable == 0 && beyond == 0 && sync_gaps == 0 &&
                   static_cast<double>(bad_crc) == allowed_bad &&
                   static_cast<double>(sync) >= min_cycles;
   std::printf("trace %s: %s\n", path.c_str(), ok ? "OK" : "FAIL");

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the guest's initramfs: busybox-static, Debian's CAN modules (can, can-raw, can-dev,
-# vcan, in modules.dep order), candump (+ its shared libraries), the given test programs and
+# vcan, in modules.dep order), candump and cansend (+ their shared libraries), the given test programs and
 # guest_tests.sh as the workload of /init.
 #   usage: build_initramfs.sh KERNEL_DIR OUT.cpio.gz PROGRAM...
 set -euo pipefail
@@ -51,6 +51,7 @@ copy_program() {
 }
 for prog in "$@"; do copy_program "$prog"; done
 copy_program "$(command -v candump)"
+copy_program "$(command -v cansend)"
 
 cp "$here/guest_tests.sh" "$stage/guest_tests.sh"
 cat > "$stage/init" <<'INIT'

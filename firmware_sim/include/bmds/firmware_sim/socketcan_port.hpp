@@ -28,8 +28,13 @@ class SocketCanPort final : public CanPort {
   /// Real-time safe: yes (one syscall).
   bool receive(RxFrame& out) noexcept override;
 
+  /// Blocks until a frame can be received or `timeout_ms` have passed; true when one can.
+  /// Real-time safe: no (blocks).
+  bool wait_readable(int timeout_ms) noexcept;
+
   /// Kernel-side acceptance filter: only identifiers with (id & mask) == (filter_id & mask)
-  /// for one of the pairs are received (error frames always are). Real-time safe: no.
+  /// for one of the pairs are received (error frames always are); count 0: no data frames (a
+  /// socket that only sends). Real-time safe: no.
   void set_filters(const std::uint32_t* ids, const std::uint32_t* masks, int count);
 
   int receive_buffer_bytes() const { return rcvbuf_; }
