@@ -8,7 +8,7 @@ set(_bench_defs BMDS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # Deterministic build: the flags the runtime documents for bit-identical outputs.
 add_executable(bench_evaluate_deterministic bench_evaluate.cpp)
-target_link_libraries(bench_evaluate_deterministic PRIVATE bmds::runtime bmds::trainer
+target_link_libraries(bench_evaluate_deterministic PRIVATE bmds::runtime bmds::model
                       bmds::deterministic benchmark::benchmark)
 target_compile_definitions(bench_evaluate_deterministic PRIVATE ${_bench_defs}
                            BMDS_BENCH_FLAVOUR="deterministic" BMDS_BENCH_COUNT_MALLOC)
@@ -16,12 +16,12 @@ target_compile_definitions(bench_evaluate_deterministic PRIVATE ${_bench_defs}
 # Fast build: FP contraction (FMA) and Eigen vectorization for AVX2 CPUs (x86-64-v3); results may differ
 # in the last bits from the deterministic build.
 # Every Eigen user in the binary must see the same flags (-march changes Eigen's
-# alignment and so its allocation ABI), so the trainer's model reader is compiled in here.
+# alignment and so its allocation ABI), so the model library's reader is compiled in here.
 add_executable(bench_evaluate_fast bench_evaluate.cpp
-  ${PROJECT_SOURCE_DIR}/trainer/src/model_file.cpp
-  ${PROJECT_SOURCE_DIR}/trainer/src/atomic_write.cpp
-  ${PROJECT_SOURCE_DIR}/trainer/src/packed_model.cpp)
-target_include_directories(bench_evaluate_fast PRIVATE ${PROJECT_SOURCE_DIR}/trainer/include)
+  ${PROJECT_SOURCE_DIR}/model/src/model_file.cpp
+  ${PROJECT_SOURCE_DIR}/model/src/atomic_write.cpp
+  ${PROJECT_SOURCE_DIR}/model/src/packed_model.cpp)
+target_include_directories(bench_evaluate_fast PRIVATE ${PROJECT_SOURCE_DIR}/model/include)
 target_link_libraries(bench_evaluate_fast PRIVATE bmds::runtime nlohmann_json::nlohmann_json
                       benchmark::benchmark)
 target_compile_options(bench_evaluate_fast PRIVATE -O3 -march=x86-64-v3 -ffp-contract=fast)
@@ -29,7 +29,7 @@ target_compile_definitions(bench_evaluate_fast PRIVATE ${_bench_defs} BMDS_BENCH
 
 # Instruction counts per evaluation under callgrind (instructions.sh).
 add_executable(instruction_probe instruction_probe.cpp)
-target_link_libraries(instruction_probe PRIVATE bmds::runtime bmds::trainer bmds::deterministic)
+target_link_libraries(instruction_probe PRIVATE bmds::runtime bmds::model bmds::deterministic)
 target_compile_definitions(instruction_probe PRIVATE ${_bench_defs})
 
 foreach(_t bench_evaluate_deterministic bench_evaluate_fast instruction_probe)

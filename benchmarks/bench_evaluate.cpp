@@ -49,7 +49,7 @@ constexpr int kStateCount = 4096;  // cycled through, so branches see realistic 
 template <const auto& Model, typename Scalar = typename std::decay_t<decltype(Model)>::Scalar,
           int Dim = std::decay_t<decltype(Model)>::Dim>
 std::vector<bmds::StateVector<Scalar, Dim>> states_for() {
-  const auto model = bmds::trainer::read_model_file(bench::model_file(Model));
+  const auto model = bmds::model::read_model_file(bench::model_file(Model));
   std::vector<bmds::StateVector<Scalar, Dim>> out;
   for (const auto& s : bmds::test::sample_states(model, kStateCount, 77, 1e30)) {
     bmds::StateVector<Scalar, Dim> xi;
@@ -96,7 +96,7 @@ void BM_EvaluateGmr(benchmark::State& state) {
 
 template <const auto& Model>
 void BM_CommonPattern(benchmark::State& state) {
-  const auto model = bmds::trainer::read_model_file(bench::model_file(Model));
+  const auto model = bmds::model::read_model_file(bench::model_file(Model));
   std::vector<Eigen::VectorXd> states;
   for (const auto& s : bmds::test::sample_states(model, kStateCount, 77, 1e30)) states.push_back(s);
   std::size_t i = 0;

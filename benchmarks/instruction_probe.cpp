@@ -24,7 +24,7 @@ template <const auto& Model>
 int run(int count) {
   using View = std::decay_t<decltype(Model)>;
   using Scalar = typename View::Scalar;
-  const auto file = bmds::trainer::read_model_file(bench::model_file(Model));
+  const auto file = bmds::model::read_model_file(bench::model_file(Model));
   const auto samples = bmds::test::sample_states(file, count, 99, 1e30);
   std::vector<bmds::StateVector<Scalar, View::Dim>> states;
   for (const auto& s : samples) {

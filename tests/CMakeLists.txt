@@ -29,12 +29,12 @@ bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::train
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::trainer)
+bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::model)
 
 # Hand-made fixture models (tests/support): independent of the trainer.
 add_library(bmds_test_fixtures STATIC support/fixture_models.cpp)
 target_include_directories(bmds_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bmds_test_fixtures PUBLIC bmds::trainer PRIVATE bmds::warnings)
+target_link_libraries(bmds_test_fixtures PUBLIC bmds::model PRIVATE bmds::warnings)
 add_executable(make_fixture_model support/make_fixture_model.cpp)
 target_link_libraries(make_fixture_model PRIVATE bmds_test_fixtures bmds::warnings)
 
@@ -54,12 +54,37 @@ function(bmds_add_runtime_test name)
   set_source_files_properties(${ARG_SOURCES} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 endfunction()
 bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
-  LIBS bmds::trainer bmds::runtime bmds::deterministic)
+  LIBS bmds::model bmds::runtime bmds::deterministic)
 bmds_add_runtime_test(test_codegen SOURCES test_codegen.cpp LIBS bmds::codegen bmds_test_fixtures)
 bmds_add_runtime_test(test_runtime_properties SOURCES test_runtime_properties.cpp
-  LIBS bmds::runtime bmds::trainer bmds::deterministic)
+  LIBS bmds::runtime bmds::model bmds::deterministic)
 bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp support/allocation_counter.cpp
-  LIBS bmds::runtime bmds::trainer)
+  LIBS bmds::runtime bmds::model)
+
+# The code generator links the model library, never the trainer or libmatio. A program linking
+# bmds::codegen alone must not need libmatio; --no-as-needed records every library of its link
+# line, used or not. The controls must be caught: the same program linking the trainer as well,
+# and the `bmds` tool (which reads .mat files).
+find_program(BMDS_READELF NAMES readelf REQUIRED)
+add_executable(codegen_link_probe codegen_link_probe.cpp)
+target_link_libraries(codegen_link_probe PRIVATE bmds::codegen bmds::warnings)
+add_executable(codegen_link_probe_with_trainer codegen_link_probe.cpp)
+target_link_libraries(codegen_link_probe_with_trainer PRIVATE bmds::codegen bmds::trainer
+                      bmds::warnings)
+set(_needed ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_needed_libraries.cmake)
+foreach(_probe codegen_link_probe codegen_link_probe_with_trainer)
+  target_link_options(${_probe} PRIVATE -Wl,--no-as-needed)
+endforeach()
+add_test(NAME codegen_links_no_matio COMMAND ${CMAKE_COMMAND} -DREADELF=${BMDS_READELF}
+  -DBINARY=$<TARGET_FILE:codegen_link_probe> -DLIBRARY=^libmatio -DEXPECT=absent -P ${_needed})
+add_test(NAME codegen_links_no_matio_control_trainer COMMAND ${CMAKE_COMMAND}
+  -DREADELF=${BMDS_READELF} -DBINARY=$<TARGET_FILE:codegen_link_probe_with_trainer>
+  -DLIBRARY=^libmatio -DEXPECT=present -P ${_needed})
+if(TARGET bmds)
+  add_test(NAME codegen_links_no_matio_control_bmds COMMAND ${CMAKE_COMMAND}
+    -DREADELF=${BMDS_READELF} -DBINARY=$<TARGET_FILE:bmds> -DLIBRARY=^libmatio -DEXPECT=present
+    -P ${_needed})
+endif()
 
 # Plain executables (no Catch2: it needs exceptions) for the real-time build variants.
 function(bmds_add_runtime_program name source)
@@ -77,7 +102,7 @@ add_test(NAME runtime_eigen_no_malloc_positive_control COMMAND test_eigen_no_mal
 set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
   PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
 bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
-  LIBS bmds::runtime bmds::trainer bmds::deterministic)
+  LIBS bmds::runtime bmds::model bmds::deterministic)
 
 # End to end through the `bmds` tool (when this build has it).
 if(TARGET bmds)

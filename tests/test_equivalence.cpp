@@ -4,7 +4,7 @@
 #include <cstring>
 #include <string>
 
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "chain_d2_k8_double.hpp"
 #include "chain_d2_k8_float.hpp"
 #include "chain_d6_k15_double.hpp"
@@ -39,8 +39,8 @@ void check_model(const View& generated, const std::string& file, const Tolerance
                  std::uint64_t seed) {
   using Scalar = typename View::Scalar;
   constexpr bool is_double = std::is_same_v<Scalar, double>;
-  const auto model = bmds::trainer::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
-  const auto packed = bmds::trainer::pack_model(model.target, model.gaussians, model.delta);
+  const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
+  const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
   const auto trainer_view = packed.view();
   INFO(file << (is_double ? " (double)" : " (float)") << ", seed " << seed);
   const auto states = bmds::test::sample_states(model, kStates, seed, is_double ? 1e150 : 1e30);

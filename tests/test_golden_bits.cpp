@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "bmds/trainer/sha256.hpp"
+#include "bmds/model/sha256.hpp"
 #include "chain_d2_k8_double.hpp"
 #include "chain_d2_k8_float.hpp"
 #include "chain_d6_k15_double.hpp"
@@ -54,7 +54,7 @@ std::string output_hash(const View& m, std::uint64_t seed) {
     const auto g = bmds::evaluate_gmr(m, xi);
     for (int i = 0; i < d; ++i) append_bits(bytes, g.velocity[i]);
   }
-  return bmds::trainer::Sha256::hex(bytes);
+  return bmds::model::Sha256::hex(bytes);
 }
 
 }  // namespace

@@ -15,14 +15,14 @@
 #include <utility>
 #include <vector>
 
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
-#include "bmds/trainer/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 
 namespace fs = std::filesystem;
+using bmds::model::InputError;
 using bmds::trainer::Demonstration;
 using bmds::trainer::Demonstrations;
-using bmds::trainer::InputError;
 using bmds::trainer::LoadOptions;
 
 namespace {

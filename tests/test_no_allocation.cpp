@@ -5,9 +5,9 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/stepper.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
 #include "chain_d2_k8_double.hpp"
 #include "chain_d6_k15_float.hpp"
 
@@ -56,8 +56,8 @@ TEST_CASE("the counter trips on allocations (positive control)") {
 TEST_CASE("10^5 evaluations, integration steps and Stepper steps allocate nothing") {
   // Set-up may allocate (configure); the loop may not (step).
   const auto model =
-      bmds::trainer::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/chain_d2_k8.json");
-  const auto packed = bmds::trainer::pack_model(model.target, model.gaussians, model.delta);
+      bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/chain_d2_k8.json");
+  const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
   const auto trainer_view = packed.view();
   bmds::StepperConfig<float> config;
   config.max_speed_per_s = 0.5f;

@@ -104,7 +104,7 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
     constexpr int d = View::Dim;
     constexpr int num_k = View::MaxK;
     INFO(file << ", seed " << seed);
-    const auto model = bmds::trainer::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
+    const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
     double extent = 0;  // the model's size: max |mu_x^k|
     for (const auto& g : model.gaussians)
       extent = std::max(extent, g.mu.head(d).cwiseAbs().maxCoeff());

@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 #include <string>
 
-#include "bmds/trainer/sha256.hpp"
+#include "bmds/model/sha256.hpp"
 
-using bmds::trainer::Sha256;
+using bmds::model::Sha256;
 
 TEST_CASE("sha256 matches the FIPS 180-2 one-block and multi-block vectors") {
   CHECK(Sha256::hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");

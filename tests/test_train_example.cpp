@@ -3,13 +3,14 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
-#include "bmds/trainer/packed_model.hpp"
 #include "bmds/trainer/random.hpp"
 #include "bmds/trainer/train.hpp"
 #include "support/trajectories.hpp"
 
+using namespace bmds::model;
 using namespace bmds::trainer;
 
 namespace {
@@ -68,8 +69,8 @@ TEST_CASE(
     "the trained example's field: f(target) = 0 exactly, weights sum to 1, (b) holds in D's core") {
   const ModelFile& m = trained_example().model;
   const PackedModel packed = pack_model(m.target, m.gaussians, m.delta);
-  const TrainerView view = packed.view();
-  const auto at_target = bmds::evaluate(view, TrainerVector(m.target));
+  const PackedView view = packed.view();
+  const auto at_target = bmds::evaluate(view, PackedState(m.target));
   CHECK(at_target.velocity.isZero(0.0));
   CHECK(at_target.status == bmds::Status::kOk);
   // Pair weights sum to 1: a pair of identical affine systems reproduces that system.
@@ -84,7 +85,7 @@ TEST_CASE(
   }
   int checked = 0;
   for (int n = 0; n < 20000; ++n) {
-    TrainerVector x(2);
+    PackedState x(2);
     x << rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]);
     const Eigen::VectorXd centred = x - m.target;
     const auto ev = bmds::evaluate(view, x);

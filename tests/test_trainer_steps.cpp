@@ -10,17 +10,18 @@
 #include <fstream>
 #include <random>
 
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
+#include "bmds/model/sha256.hpp"
 #include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/accuracy.hpp"
 #include "bmds/trainer/gaussian_fit.hpp"
-#include "bmds/trainer/input_error.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
 #include "bmds/trainer/patterns.hpp"
 #include "bmds/trainer/random.hpp"
-#include "bmds/trainer/sha256.hpp"
 #include "bmds/trainer/training_data.hpp"
 
+using namespace bmds::model;
 using namespace bmds::trainer;
 
 namespace {
@@ -137,7 +138,7 @@ TEST_CASE("the target Gaussian satisfies (e), is SPD, and its bias makes f(0) va
         -params.a1_clip * spectral_radius(g1.A) * 0.99);
   CHECK(Eigen::LLT<Eigen::MatrixXd>(g1.sigma).info() == Eigen::Success);
   const PackedModel packed = pack_model(Eigen::Vector2d::Zero(), {g1, g2}, 1e-9);
-  const TrainerView view = packed.view();
+  const PackedView view = packed.view();
   const double zero[2] = {0.0, 0.0};
   const auto ev = bmds::evaluate_centred(view, zero);
   CHECK(ev.region == 1);

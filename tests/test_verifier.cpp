@@ -13,12 +13,12 @@ namespace {
 
 // A one-Gaussian BM model: f = A (xi - target) + B inside D (delta tiny: D covers the box),
 // A (xi - target) outside.
-bmds::trainer::ModelFile one_gaussian_model(const Eigen::Matrix2d& a, const Eigen::Vector2d& b) {
-  bmds::trainer::ModelFile m;
+bmds::model::ModelFile one_gaussian_model(const Eigen::Matrix2d& a, const Eigen::Vector2d& b) {
+  bmds::model::ModelFile m;
   m.dim = 2;
   m.target = Eigen::Vector2d(1.0, -2.0);
   m.delta = 1e-300;
-  bmds::trainer::GaussianRecord g;
+  bmds::model::GaussianRecord g;
   g.mu = Eigen::VectorXd::Zero(4);
   g.mu[0] = -4.0;
   g.mu[1] = 3.0;
@@ -30,7 +30,7 @@ bmds::trainer::ModelFile one_gaussian_model(const Eigen::Matrix2d& a, const Eige
   return m;
 }
 
-VerifyOptions options_for(const bmds::trainer::ModelFile& m) {
+VerifyOptions options_for(const bmds::model::ModelFile& m) {
   VerifyOptions o;
   o.box = enlarge(model_box(m), 0.5);
   o.box.min -= Eigen::Vector2d(5, 5);  // the Gaussian-extent box of one Gaussian is thin

@@ -181,8 +181,8 @@ if(CMAKE_CROSSCOMPILING)
       target_include_directories(bmds_cross_catch_main SYSTEM PUBLIC
                                  ${CMAKE_CURRENT_BINARY_DIR}/catch2_include)
       add_executable(test_golden_bits ${_tests}/test_golden_bits.cpp
-                                      ${PROJECT_SOURCE_DIR}/trainer/src/sha256.cpp)
-      target_include_directories(test_golden_bits PRIVATE ${PROJECT_SOURCE_DIR}/trainer/include)
+                                      ${PROJECT_SOURCE_DIR}/model/src/sha256.cpp)
+      target_include_directories(test_golden_bits PRIVATE ${PROJECT_SOURCE_DIR}/model/include)
       add_executable(test_portable_exp ${_tests}/test_portable_exp.cpp)
       foreach(_t test_golden_bits test_portable_exp)
         target_link_libraries(${_t} PRIVATE bmds_cross_catch_main bmds::firmware_models

@@ -1,11 +1,9 @@
 # Offline trainer: may allocate and throw. Everything here is linked into the `bmds` tool.
-find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 add_library(bmds_trainer STATIC
   src/accuracy.cpp
-  src/atomic_write.cpp
   src/check_set.cpp
   src/convergence.cpp
   src/density_table.cpp
@@ -15,11 +13,8 @@ add_library(bmds_trainer STATIC
   src/load_demonstrations.cpp
   src/load_mat.cpp
   src/mixture.cpp
-  src/model_file.cpp
-  src/packed_model.cpp
   src/patterns.cpp
   src/preprocess.cpp
-  src/sha256.cpp
   src/stability.cpp
   src/train.cpp
   src/write_demonstrations_csv.cpp
@@ -31,6 +26,6 @@ target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 # with the wrong allocator: ASan caught it), and the trainer must evaluate the model with the
 # same arithmetic as the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
-  PUBLIC bmds::runtime bmds::deterministic Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
   PRIVATE bmds::warnings PkgConfig::MATIO)
 target_compile_features(bmds_trainer PUBLIC cxx_std_17)

@@ -10,8 +10,8 @@
 #include "bmds/evaluation/benchmark.hpp"
 #include "bmds/evaluation/bm_trainer.hpp"
 #include "bmds/evaluation/lasa.hpp"
-#include "bmds/trainer/atomic_write.hpp"
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/atomic_write.hpp"
+#include "bmds/model/input_error.hpp"
 #include "commands.hpp"
 
 namespace bmds::app {
@@ -31,7 +31,7 @@ int run_benchmark(const BenchmarkArgs& args) {
   std::string dir = args.lasa_dir;
   if (std::filesystem::is_directory(std::filesystem::path(dir) / "mat")) dir += "/mat";
   if (!std::filesystem::is_directory(dir)) {
-    throw trainer::InputError(args.lasa_dir, 0, "--lasa", "not a folder");
+    throw model::InputError(args.lasa_dir, 0, "--lasa", "not a folder");
   }
   evaluation::BenchmarkOptions o;
   o.lasa_dir = dir;
@@ -47,10 +47,9 @@ int run_benchmark(const BenchmarkArgs& args) {
   std::filesystem::create_directories(args.out_dir);
   const evaluation::BenchmarkResult result = evaluation::run_benchmark(o);
   const std::filesystem::path out(args.out_dir);
-  trainer::write_file_atomically((out / "benchmark.md").string(),
-                                 evaluation::benchmark_markdown(result));
-  trainer::write_file_atomically((out / "benchmark.csv").string(),
-                                 evaluation::benchmark_csv(result));
+  model::write_file_atomically((out / "benchmark.md").string(),
+                               evaluation::benchmark_markdown(result));
+  model::write_file_atomically((out / "benchmark.csv").string(), evaluation::benchmark_csv(result));
   std::cout << evaluation::benchmark_summary(result);
   std::cout << "tables: " << (out / "benchmark.md").string() << ", "
             << (out / "benchmark.csv").string() << "\n";

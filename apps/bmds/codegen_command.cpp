@@ -7,11 +7,11 @@
 #include <string>
 
 #include "bmds/codegen/generate_header.hpp"
-#include "bmds/codegen/validate_model.hpp"
-#include "bmds/trainer/atomic_write.hpp"
-#include "bmds/trainer/input_error.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/sha256.hpp"
+#include "bmds/model/atomic_write.hpp"
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/sha256.hpp"
+#include "bmds/model/validate_model.hpp"
 #include "commands.hpp"
 
 namespace bmds::app {
@@ -28,7 +28,7 @@ struct CodegenArgs {
 
 std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw trainer::InputError(path, 0, "", "cannot open the model file");
+  if (!in) throw model::InputError(path, 0, "", "cannot open the model file");
   std::ostringstream bytes;
   bytes << in.rdbuf();
   return bytes.str();
@@ -36,24 +36,24 @@ std::string read_bytes(const std::string& path) {
 
 int run_codegen(const CodegenArgs& args) {
   const std::string bytes = read_bytes(args.model_path);
-  const trainer::ModelFile model = trainer::read_model_file(args.model_path);
-  codegen::ValidationOptions validation;
+  const model::ModelFile model = model::read_model_file(args.model_path);
+  model::ValidationOptions validation;
   validation.samples_per_gaussian = args.check_samples;
   validation.strict = args.strict;
-  const auto report = codegen::validate_model(model, args.model_path, validation);
+  const auto report = model::validate_model(model, args.model_path, validation);
 
   codegen::HeaderOptions options;
   options.name = args.name;
   options.scalar =
       args.scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
-  options.model_sha256 = trainer::Sha256::hex(bytes);
+  options.model_sha256 = model::Sha256::hex(bytes);
   std::string header;
   try {
     header = codegen::generate_header(model, options);
   } catch (const std::invalid_argument& e) {
-    throw trainer::InputError(args.model_path, 0, "", e.what());
+    throw model::InputError(args.model_path, 0, "", e.what());
   }
-  trainer::write_file_atomically(args.output_path, header);
+  model::write_file_atomically(args.output_path, header);
   if (!report.sampled_summary.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
               << " (the header is written; --strict refuses such a model)\n";

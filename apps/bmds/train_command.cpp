@@ -4,10 +4,10 @@
 #include <iostream>
 #include <iterator>
 
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/sha256.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/sha256.hpp"
 #include "bmds/trainer/train.hpp"
 #include "commands.hpp"
 
@@ -34,10 +34,9 @@ trainer::Demonstrations select_demos(trainer::Demonstrations all, const std::vec
   trainer::Demonstrations out;
   for (int pick : picks) {
     if (pick < 1 || pick > static_cast<int>(all.size())) {
-      throw trainer::InputError("--demos", 0, "",
-                                "demo " + std::to_string(pick) +
-                                    " does not exist (the inputs hold " +
-                                    std::to_string(all.size()) + " demonstrations)");
+      throw model::InputError("--demos", 0, "",
+                              "demo " + std::to_string(pick) + " does not exist (the inputs hold " +
+                                  std::to_string(all.size()) + " demonstrations)");
     }
     out.push_back(all[static_cast<size_t>(pick - 1)]);
   }
@@ -50,7 +49,7 @@ std::string file_name(const std::string& path) {
 }
 
 nlohmann::json describe_input(const std::vector<std::string>& paths) {
-  trainer::Sha256 hash;
+  model::Sha256 hash;
   nlohmann::json files = nlohmann::json::array();
   for (const std::string& path : paths) {
     std::ifstream in(path, std::ios::binary);
@@ -167,10 +166,10 @@ void add_train_command(CLI::App& app, Commands& commands) {
         };
         trainer::TrainingResult result = trainer::train(demos, opt->params, progress);
         result.model.input = describe_input(opt->inputs);
-        trainer::write_model_file(opt->output, result.model);
+        model::write_model_file(opt->output, result.model);
         print_summary(result, opt->output);
         return 0;
-      } catch (const trainer::InputError& e) {
+      } catch (const model::InputError& e) {
         std::cerr << "bmds train: error: " << e.what() << "\n";
         return 2;
       } catch (const trainer::TrainingError& e) {

@@ -11,7 +11,7 @@
 #include "bmds/evaluation/bm_model.hpp"
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/verifier.hpp"
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "commands.hpp"
 
@@ -35,14 +35,14 @@ struct VerifyArgs {
 
 // Euler with a step well inside the stability limit of the fastest local linear model
 // (|1 + dt lambda| < 1 needs dt < 2 / |lambda|; rho(A) <= |A|_F).
-double default_dt(const trainer::ModelFile& model) {
+double default_dt(const model::ModelFile& model) {
   double fastest = 0.0;
   for (const auto& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
   return fastest > 0.0 ? std::min(0.05, 0.1 / fastest) : 0.01;
 }
 
 int run_verify(const VerifyArgs& args) {
-  const trainer::ModelFile file = trainer::read_model_file(args.model);
+  const model::ModelFile file = model::read_model_file(args.model);
   const evaluation::BmModel model(file);
   trainer::Demonstrations demos;
   if (!args.lasa_shape.empty()) {
@@ -50,8 +50,8 @@ int run_verify(const VerifyArgs& args) {
     if (dir.empty()) {
       const auto found = evaluation::find_lasa_mat_dir();
       if (!found)
-        throw trainer::InputError("--lasa-shape", 0, "",
-                                  "LASA folder not found: give --lasa-dir or set BMDS_LASA_DIR");
+        throw model::InputError("--lasa-shape", 0, "",
+                                "LASA folder not found: give --lasa-dir or set BMDS_LASA_DIR");
       dir = *found;
     }
     demos = evaluation::read_lasa_mat(
@@ -63,7 +63,7 @@ int run_verify(const VerifyArgs& args) {
   }
   for (const auto& demo : demos) {
     if (demo.pos.rows() != file.dim) {
-      throw trainer::InputError(demo.source, 0, "pos", "dimension differs from the model's");
+      throw model::InputError(demo.source, 0, "pos", "dimension differs from the model's");
     }
   }
   evaluation::VerifyOptions o;

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "bmds/codegen/float_literal.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/model_view.hpp"
-#include "bmds/trainer/packed_model.hpp"
 
 #ifndef BMDS_VERSION_STRING
 #error "BMDS_VERSION_STRING must be defined by the build"
@@ -112,7 +112,7 @@ bool is_valid_model_name(const std::string& name) {
   return cpp_keywords().count(name) == 0;
 }
 
-std::string generate_header(const trainer::ModelFile& model, const HeaderOptions& options) {
+std::string generate_header(const model::ModelFile& model, const HeaderOptions& options) {
   if (!is_valid_model_name(options.name)) {
     throw std::invalid_argument("model name '" + options.name +
                                 "' is not a usable C++ namespace name (letters, digits, _; "
@@ -120,8 +120,7 @@ std::string generate_header(const trainer::ModelFile& model, const HeaderOptions
   }
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
-  const trainer::PackedModel packed =
-      trainer::pack_model(model.target, model.gaussians, model.delta);
+  const model::PackedModel packed = model::pack_model(model.target, model.gaussians, model.delta);
   const bool is_float = options.scalar == ScalarType::kFloat;
   const Emitter emit(options.scalar);
 

@@ -186,7 +186,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
           if (const auto* bm = dynamic_cast<const BmModel*>(f.model.get())) {
             const auto models = std::filesystem::path(o.out_dir) / "models";
             std::filesystem::create_directories(models);
-            trainer::write_model_file((models / (shape + ".json")).string(), bm->file());
+            model::write_model_file((models / (shape + ".json")).string(), bm->file());
           }
         }
       }

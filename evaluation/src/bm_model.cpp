@@ -13,8 +13,8 @@ StateVector<double, Eigen::Dynamic> to_state(const Eigen::VectorXd& xi) {
 
 }  // namespace
 
-BmModel::BmModel(const trainer::ModelFile& model)
-    : file_(model), packed_(trainer::pack_model(model.target, model.gaussians, model.delta)) {}
+BmModel::BmModel(const model::ModelFile& model)
+    : file_(model), packed_(model::pack_model(model.target, model.gaussians, model.delta)) {}
 
 int BmModel::num_parameters() const {
   const int dd = 2 * dim();

@@ -149,9 +149,9 @@ GmrEm::GmrEm(const trainer::Demonstrations& demos, const Eigen::VectorXd& target
   }
   gmm_ = fit_gmm_em(data, options);
   // Pack as the runtime's view: A^k = Svx Sxx^-1, B^k = mu_v - A^k mu_x (Eq. 7).
-  std::vector<trainer::GaussianRecord> records;
+  std::vector<model::GaussianRecord> records;
   for (size_t k = 0; k < gmm_.priors.size(); ++k) {
-    trainer::GaussianRecord g;
+    model::GaussianRecord g;
     g.mu = gmm_.means[k];
     g.sigma = gmm_.covariances[k];
     const Eigen::MatrixXd sxx = g.sigma.topLeftCorner(dim_, dim_);
@@ -161,7 +161,7 @@ GmrEm::GmrEm(const trainer::Demonstrations& demos, const Eigen::VectorXd& target
     g.v = Eigen::VectorXd::Unit(dim_, 0);  // unused by Eq. 7
     records.push_back(g);
   }
-  packed_ = trainer::pack_model(target, records, 1.0);
+  packed_ = model::pack_model(target, records, 1.0);
   // Eq. 7 weighs N^k with the prior pi^k: fold log pi^k into the log-normalizer.
   for (size_t k = 0; k < gmm_.priors.size(); ++k) packed_.log_norm[k] += std::log(gmm_.priors[k]);
 }

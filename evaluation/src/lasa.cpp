@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 
 namespace bmds::evaluation {
@@ -36,7 +36,7 @@ trainer::Demonstrations read_lasa_mat(const std::string& path) {
   trainer::Demonstrations demos = trainer::load_mat(path);
   for (const auto& demo : demos) {  // the baselines learn from the recorded velocities
     if (demo.vel.cols() != demo.pos.cols()) {
-      throw trainer::InputError(path, 0, "vel", demo.source + ": needs recorded velocities");
+      throw model::InputError(path, 0, "vel", demo.source + ": needs recorded velocities");
     }
   }
   return demos;

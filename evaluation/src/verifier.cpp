@@ -18,7 +18,7 @@ Box demos_box(const trainer::Demonstrations& demos) {
   return box;
 }
 
-Box model_box(const trainer::ModelFile& model) {
+Box model_box(const model::ModelFile& model) {
   const auto& report = model.report;
   if (report.is_object() && report.contains("box_min") && report.contains("box_max")) {
     const auto lo = report.at("box_min").get<std::vector<double>>();

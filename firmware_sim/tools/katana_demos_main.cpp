@@ -4,7 +4,7 @@
 #include <exception>
 
 #include "bmds/firmware_sim/katana_task.hpp"
-#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/model/atomic_write.hpp"
 #include "cli_args.hpp"
 
 using namespace bmds::fw;
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     const katana::Task task;
     const auto demos =
         katana::generate_demos(task, static_cast<int>(count), static_cast<std::uint64_t>(seed), dt);
-    bmds::trainer::write_file_atomically(args.text("out", ""), katana::demos_to_csv(demos));
+    bmds::model::write_file_atomically(args.text("out", ""), katana::demos_to_csv(demos));
     const auto goal = katana::target_joints(task);
     std::printf("katana demos: %zu written to %s (seed %.0f)\n", demos.size(),
                 args.text("out", "").c_str(), seed);

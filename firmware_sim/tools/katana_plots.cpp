@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/model/atomic_write.hpp"
 
 namespace bmds::fw::katana {
 
@@ -47,10 +47,10 @@ std::vector<std::string> write_plots(const std::string& prefix, const PlotData& 
     std::snprintf(buf, sizeof buf, "%.6f %.6f %.6f\n", s.x(), s.y(), s.z());
     starts += buf;
   }
-  trainer::write_file_atomically(prefix + "_joints.dat", data.joints);
-  trainer::write_file_atomically(prefix + "_tool_paths.dat", data.tool_paths);
-  trainer::write_file_atomically(prefix + "_box.dat", box_edges(task.box));
-  trainer::write_file_atomically(prefix + "_starts.dat", starts);
+  model::write_file_atomically(prefix + "_joints.dat", data.joints);
+  model::write_file_atomically(prefix + "_tool_paths.dat", data.tool_paths);
+  model::write_file_atomically(prefix + "_box.dat", box_edges(task.box));
+  model::write_file_atomically(prefix + "_starts.dat", starts);
 
   const Eigen::Vector3d& lo = task.box.min_m;
   const Eigen::Vector3d& hi = task.box.max_m;
@@ -99,7 +99,7 @@ std::vector<std::string> write_plots(const std::string& prefix, const PlotData& 
   panel("side view (looking along x)", 1, 2, "y [m]", "z [m]");
   gp << "unset multiplot\nset output\n";
   const std::string script = prefix + "_plots.gp";
-  trainer::write_file_atomically(script, gp.str());
+  model::write_file_atomically(script, gp.str());
 
   const std::string cd = dir.empty() ? std::string(".") : dir.string();
   const std::string command =

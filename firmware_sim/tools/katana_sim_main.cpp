@@ -15,9 +15,9 @@
 #include "bmds/firmware_sim/katana_task.hpp"
 #include "bmds/firmware_sim/velocity_fields.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
-#include "bmds/trainer/atomic_write.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/atomic_write.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "cli_args.hpp"
 #include "katana_plots.hpp"
 
@@ -200,8 +200,8 @@ int run_all(const Field& field, const std::vector<Joints>& starts, int demo_coun
                 static_cast<unsigned long long>(r.late), r.fault.empty() ? "-" : r.fault.c_str(),
                 ok ? "" : "   <- FAIL");
   }
-  if (args.has("trace")) bmds::trainer::write_file_atomically(args.text("trace", ""), trace_text);
-  if (args.has("paths")) bmds::trainer::write_file_atomically(args.text("paths", ""), paths);
+  if (args.has("trace")) bmds::model::write_file_atomically(args.text("trace", ""), trace_text);
+  if (args.has("paths")) bmds::model::write_file_atomically(args.text("paths", ""), paths);
   std::printf(
       "summary: %zu runs, %d failed; worst final error %.4f m (tolerance %.3f m), worst "
       "clearance %.4f m (required %.3f m)\n",
@@ -266,16 +266,16 @@ int main(int argc, char** argv) {
 #endif
     }
     if (args.has("model")) {
-      const bmds::trainer::ModelFile model = bmds::trainer::read_model_file(args.text("model", ""));
+      const bmds::model::ModelFile model = bmds::model::read_model_file(args.text("model", ""));
       if (model.dim != katana::kJoints)
         args.die(args.text("model", "") + ": dim is " + std::to_string(model.dim) +
                  ", the Katana scenario needs 6 (joint space)");
-      const bmds::trainer::PackedModel packed =
-          bmds::trainer::pack_model(model.target, model.gaussians, model.delta);
+      const bmds::model::PackedModel packed =
+          bmds::model::pack_model(model.target, model.gaussians, model.delta);
       // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
       // dynamic view, with the fixed-size vectors a generated header has.
-      using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::trainer::kTrainerMaxK>;
-      const bmds::trainer::TrainerView dynamic_view = packed.view();
+      using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
+      const bmds::model::PackedView dynamic_view = packed.view();
       const KatanaView view{
           dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
           dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,

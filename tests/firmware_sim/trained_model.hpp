@@ -8,18 +8,18 @@
 #include <string>
 
 #include "bmds/firmware_sim/velocity_fields.hpp"
-#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/model/atomic_write.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
-#include "bmds/trainer/packed_model.hpp"
 #include "bmds/trainer/train.hpp"
 
 namespace bmds::fw::test {
 
 template <int N>
 struct TrainedModel {
-  using View = bmds::ModelView<double, N, bmds::trainer::kTrainerMaxK>;
+  using View = bmds::ModelView<double, N, bmds::model::kPackedMaxK>;
   bmds::trainer::TrainingResult result;
-  bmds::trainer::PackedModel packed;
+  bmds::model::PackedModel packed;
   View view{};
 
   ModelViewField<View> field() const {
@@ -34,15 +34,15 @@ struct TrainedModel {
 template <int N>
 std::unique_ptr<TrainedModel<N>> train_on_csv(const std::string& csv,
                                               const std::string& file_name) {
-  bmds::trainer::write_file_atomically(file_name, csv);
+  bmds::model::write_file_atomically(file_name, csv);
   const bmds::trainer::Demonstrations demos =
       bmds::trainer::load_demonstrations({file_name}, bmds::trainer::LoadOptions{});
   std::remove(file_name.c_str());
   auto m = std::make_unique<TrainedModel<N>>();
   m->result = bmds::trainer::train(demos, bmds::trainer::TrainParameters{});
-  const bmds::trainer::ModelFile& model = m->result.model;
-  m->packed = bmds::trainer::pack_model(model.target, model.gaussians, model.delta);
-  const bmds::trainer::TrainerView d = m->packed.view();
+  const bmds::model::ModelFile& model = m->result.model;
+  m->packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
+  const bmds::model::PackedView d = m->packed.view();
   m->view = typename TrainedModel<N>::View{d.dim,      d.num_gaussians, d.target, d.mu_x,
                                            d.inv_chol, d.log_norm,      d.A,      d.B,
                                            d.normal,   d.log_delta_k};

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 namespace bmds::test {
 
@@ -23,7 +23,7 @@ struct OracleResult {
 };
 
 /// Eq. 10 at xi (original coordinates), by the book.
-inline OracleResult oracle_evaluate(const trainer::ModelFile& model, const Eigen::VectorXd& xi) {
+inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::VectorXd& xi) {
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
   const Eigen::VectorXd x = xi - model.target;

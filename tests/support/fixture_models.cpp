@@ -23,10 +23,10 @@ double log_gauss(const VectorXd& x, const VectorXd& mu, const MatrixXd& sxx) {
 }
 
 // Fills sigma, mu, B from mu_x, mu_v, Sxx, A (Eq. 7 backwards: Svx = A Sxx, Svv SPD).
-trainer::GaussianRecord assemble(const VectorXd& mu_x, const VectorXd& mu_v, const MatrixXd& sxx,
-                                 const MatrixXd& a, double svv_noise) {
+model::GaussianRecord assemble(const VectorXd& mu_x, const VectorXd& mu_v, const MatrixXd& sxx,
+                               const MatrixXd& a, double svv_noise) {
   const auto d = mu_x.size();
-  trainer::GaussianRecord g;
+  model::GaussianRecord g;
   g.mu.resize(2 * d);
   g.mu << mu_x, mu_v;
   const MatrixXd svx = a * sxx;
@@ -42,7 +42,7 @@ trainer::GaussianRecord assemble(const VectorXd& mu_x, const VectorXd& mu_v, con
 
 // G^1 at the target, its bias chosen so that the pair (G^1, G^2) blends to 0 at 0 (condition
 // (a), issue 2 item 5): B^1 = mu_v^1 = -(N(0; mu_x^2, Sxx^2) / N(0; 0, Sxx^1)) B^2.
-void finish_first(trainer::ModelFile& model, const MatrixXd& sxx1, const MatrixXd& a1) {
+void finish_first(model::ModelFile& model, const MatrixXd& sxx1, const MatrixXd& a1) {
   const int d = model.dim;
   const VectorXd zero = VectorXd::Zero(d);
   if (model.gaussians.size() < 2) {
@@ -61,7 +61,7 @@ void finish_first(trainer::ModelFile& model, const MatrixXd& sxx1, const MatrixX
 }
 
 // delta = alpha * min of p over points along the chain (stand-ins for training points).
-void set_domain(trainer::ModelFile& model, double alpha) {
+void set_domain(model::ModelFile& model, double alpha) {
   const int d = model.dim;
   double min_p = INFINITY;
   for (std::size_t k = 0; k + 1 < model.gaussians.size(); ++k) {
@@ -82,11 +82,11 @@ void set_domain(trainer::ModelFile& model, double alpha) {
 
 }  // namespace
 
-trainer::ModelFile make_chain_model(int dim, int num_gaussians, std::uint64_t seed) {
+model::ModelFile make_chain_model(int dim, int num_gaussians, std::uint64_t seed) {
   if (dim < 1 || num_gaussians < 2) throw std::invalid_argument("fixture: d >= 1, K >= 2");
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> jitter(0.8, 1.2);
-  trainer::ModelFile model;
+  model::ModelFile model;
   model.dim = dim;
   model.target = VectorXd::LinSpaced(dim, 0.5, -0.25);
   const double spacing = 0.1, sigma_along = 0.06, sigma_lateral = 0.08;
@@ -120,7 +120,7 @@ trainer::ModelFile make_chain_model(int dim, int num_gaussians, std::uint64_t se
   return model;
 }
 
-trainer::ModelFile make_random_model(int dim, int num_gaussians, std::uint64_t seed) {
+model::ModelFile make_random_model(int dim, int num_gaussians, std::uint64_t seed) {
   if (dim < 1 || num_gaussians < 2) throw std::invalid_argument("fixture: d >= 1, K >= 2");
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -132,7 +132,7 @@ trainer::ModelFile make_random_model(int dim, int num_gaussians, std::uint64_t s
     }
     return m;
   };
-  trainer::ModelFile model;
+  model::ModelFile model;
   model.dim = dim;
   model.target = random_matrix(dim, 1);
   VectorXd position = VectorXd::Zero(dim);

@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 namespace bmds::test {
 
@@ -11,11 +11,11 @@ namespace bmds::test {
 /// dimensions, with A^k = -a_k I (+ a skew part on G^1), Svx = A Sxx, B^1 constructed as the
 /// trainer does (f(0) = 0): a model that passes every check of bmds codegen, Theorem 1 (b) and
 /// (c) included. Deterministic for a given seed.
-trainer::ModelFile make_chain_model(int dim, int num_gaussians, std::uint64_t seed);
+model::ModelFile make_chain_model(int dim, int num_gaussians, std::uint64_t seed);
 
 /// K Gaussians with random SPD covariances, random A^k and v^k around a random chain: valid
 /// structure, (a) and (e), but no stability by design (for equivalence tests that should
 /// exercise every code path, not for shipping).
-trainer::ModelFile make_random_model(int dim, int num_gaussians, std::uint64_t seed);
+model::ModelFile make_random_model(int dim, int num_gaussians, std::uint64_t seed);
 
 }  // namespace bmds::test

@@ -16,6 +16,6 @@ int main(int argc, char** argv) {
   const auto seed = std::strtoull(argv[4], nullptr, 10);
   const auto model = kind == "chain" ? bmds::test::make_chain_model(dim, num_k, seed)
                                      : bmds::test::make_random_model(dim, num_k, seed);
-  bmds::trainer::write_model_file(argv[5], model);
+  bmds::model::write_model_file(argv[5], model);
   return 0;
 }

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 namespace bmds::test {
 
@@ -28,7 +28,7 @@ inline double rough_normal(std::mt19937_64& rng) {
 
 /// `count` states in the original coordinates. `max_magnitude` bounds the far-away states
 /// (1e150 for double, 1e30 for float).
-inline std::vector<Eigen::VectorXd> sample_states(const trainer::ModelFile& model, int count,
+inline std::vector<Eigen::VectorXd> sample_states(const model::ModelFile& model, int count,
                                                   std::uint64_t seed, double max_magnitude) {
   std::mt19937_64 rng(seed);
   const int d = model.dim;

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
 
 namespace bmds::test {
 
@@ -21,12 +21,10 @@ struct Rollouts {
 
 /// Euler with dt below the stability bound of A^1 (and at most dt_max_s), for at most
 /// max_time_s; converged when |xi - target| < radius.
-inline Rollouts rollouts(const trainer::ModelFile& model,
-                         const std::vector<Eigen::VectorXd>& starts, double radius, double dt_max_s,
-                         double max_time_s) {
-  const trainer::PackedModel packed =
-      trainer::pack_model(model.target, model.gaussians, model.delta);
-  const trainer::TrainerView view = packed.view();
+inline Rollouts rollouts(const model::ModelFile& model, const std::vector<Eigen::VectorXd>& starts,
+                         double radius, double dt_max_s, double max_time_s) {
+  const model::PackedModel packed = model::pack_model(model.target, model.gaussians, model.delta);
+  const model::PackedView view = packed.view();
   const Eigen::VectorXcd lambda =
       Eigen::EigenSolver<Eigen::MatrixXd>(model.gaussians.front().A, false).eigenvalues();
   double dt = dt_max_s;
@@ -37,7 +35,7 @@ inline Rollouts rollouts(const trainer::ModelFile& model,
   out.starts = static_cast<int>(starts.size());
   const long steps = static_cast<long>(max_time_s / dt);
   for (const Eigen::VectorXd& start : starts) {
-    trainer::TrainerVector x = start;
+    model::PackedState x = start;
     bool ok = false;
     for (long s = 0; s < steps; ++s) {
       if ((x - model.target).norm() < radius) {

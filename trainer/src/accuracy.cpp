@@ -23,7 +23,7 @@ double error_term(const Eigen::VectorXd& xd, const Eigen::VectorXd& f, const Tra
 Accuracy accuracy(const Mixture& model, const AlignedDemos& data, DensityTable& training,
                   const TrainParameters& params) {
   const auto columns = training.columns(model.gaussians, model.packed);
-  const TrainerView view = model.view();
+  const model::PackedView view = model.view();
   std::vector<double> log_n(static_cast<size_t>(model.size()));
   double sum_sqrt = 0.0;
   double sum_terms = 0.0;

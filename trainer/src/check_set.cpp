@@ -15,7 +15,7 @@ double domain_radius(const Mixture& m, int k) {
   return excess > 0.0 ? std::sqrt(2.0 * excess) : 0.0;
 }
 
-Eigen::MatrixXd position_covariance(const GaussianRecord& g) {
+Eigen::MatrixXd position_covariance(const model::GaussianRecord& g) {
   const Eigen::Index d = g.B.size();
   return g.sigma.topLeftCorner(d, d);
 }
@@ -78,7 +78,7 @@ CheckSet make_check_set(const Mixture& initial, const PreprocessedDemos& demos,
   Eigen::Index p = 0;
   for (; p < radial; ++p) {
     const int k = static_cast<int>(p % initial.size());
-    const GaussianRecord& g = initial.gaussians[static_cast<size_t>(k)];
+    const model::GaussianRecord& g = initial.gaussians[static_cast<size_t>(k)];
     const Eigen::MatrixXd lower = position_covariance(g).llt().matrixL();
     Eigen::VectorXd u(d);
     for (int i = 0; i < d; ++i) u[i] = rng.normal();

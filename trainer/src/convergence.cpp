@@ -24,7 +24,7 @@ ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::Vector
                            const IntegrationSettings& settings) {
   ConvergenceResult result;
   result.starts = static_cast<int>(starts.size());
-  const TrainerView view = model.view();
+  const model::PackedView view = model.view();
   const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
   const double radius2 = settings.radius * settings.radius;
   for (const Eigen::VectorXd& start : starts) {

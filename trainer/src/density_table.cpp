@@ -5,10 +5,10 @@
 namespace bmds::trainer {
 
 std::vector<const Eigen::VectorXd*> DensityTable::columns(
-    const std::vector<GaussianRecord>& gaussians, const PackedModel& packed) {
+    const std::vector<model::GaussianRecord>& gaussians, const model::PackedModel& packed) {
   std::vector<const Eigen::VectorXd*> out;
   out.reserve(gaussians.size());
-  const TrainerView view = packed.view();
+  const model::PackedView view = packed.view();
   for (size_t k = 0; k < gaussians.size(); ++k) {
     const auto key = std::make_pair(gaussians[k].first_sample, gaussians[k].last_sample);
     auto it = cache_.find(key);

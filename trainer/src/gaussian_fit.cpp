@@ -50,14 +50,14 @@ double spectral_radius(const Eigen::MatrixXd& a) {
   return es.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
+model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
   pool(ctx.data, first, last, x, v);
   const Eigen::Index n = x.cols();
   Eigen::MatrixXd joint(2 * d, n);
   joint << x, v;
-  GaussianRecord g;
+  model::GaussianRecord g;
   g.first_sample = first + 1;
   g.last_sample = last + 1;
   g.mu = joint.rowwise().mean();
@@ -76,12 +76,13 @@ GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
   return g;
 }
 
-GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int last, double* radius_out) {
+model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int last,
+                                          double* radius_out) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
   pool(ctx.data, first, last, x, v);
   const Eigen::Index n = x.cols();
-  GaussianRecord g;
+  model::GaussianRecord g;
   g.first_sample = first + 1;
   g.last_sample = last + 1;
 
@@ -143,7 +144,7 @@ GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int last, d
   return g;
 }
 
-void set_target_bias(GaussianRecord& g1, const GaussianRecord* g2) {
+void set_target_bias(model::GaussianRecord& g1, const model::GaussianRecord* g2) {
   const Eigen::Index d = g1.B.size();
   if (g2 == nullptr) {
     g1.B.setZero();

@@ -14,7 +14,7 @@
 #include <system_error>
 #include <vector>
 
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 
 namespace bmds::trainer {
@@ -92,7 +92,7 @@ class CsvReader {
       : path_(std::move(path)), options_(options) {}
 
   [[noreturn]] void fail(int line, const std::string& column, const std::string& problem) const {
-    throw InputError(path_, line, column, problem);
+    throw model::InputError(path_, line, column, problem);
   }
 
   Demonstrations read() {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 
 namespace bmds::trainer {
@@ -36,10 +36,11 @@ std::string who(const Demonstration& demo, const std::string& file) {
 // One file name per demo (for InputError::file), `files[i]` belonging to `demos[i]`.
 void check_set(const Demonstrations& demos, const std::vector<std::string>& files,
                const LoadOptions& options) {
-  if (demos.empty()) throw InputError("input", 0, "", "no demonstrations");
+  if (demos.empty()) throw model::InputError("input", 0, "", "no demonstrations");
   if (!(options.end_tolerance_rel >= 0.0 && std::isfinite(options.end_tolerance_rel))) {
-    throw InputError("options", 0, "end_tolerance_rel",
-                     "must be finite and >= 0, found " + number_text(options.end_tolerance_rel));
+    throw model::InputError(
+        "options", 0, "end_tolerance_rel",
+        "must be finite and >= 0, found " + number_text(options.end_tolerance_rel));
   }
   const Demonstration& first = demos.front();
   const Eigen::Index d = first.pos.rows();
@@ -47,7 +48,7 @@ void check_set(const Demonstrations& demos, const std::vector<std::string>& file
     const Demonstration& demo = demos[i];
     // Per-demo invariants: the loaders guarantee them, callers that build demos in code may not.
     auto fail = [&](const std::string& problem) {
-      throw InputError(files[i], 0, "", who(demo, files[i]) + problem);
+      throw model::InputError(files[i], 0, "", who(demo, files[i]) + problem);
     };
     if (demo.pos.rows() != d) {
       fail("dimension d = " + std::to_string(demo.pos.rows()) + ", but " + first.source +
@@ -95,12 +96,13 @@ void check_set(const Demonstrations& demos, const std::vector<std::string>& file
     }
   }
   if (worst_distance > allowed) {
-    throw InputError(files[worst], 0, "",
-                     who(demos[worst], files[worst]) + "ends " + number_text(worst_distance) +
-                         " away from the mean end point of all demos (the target); allowed: " +
-                         number_text(options.end_tolerance_rel) + " x bounding-box diagonal " +
-                         number_text(diagonal) + " = " + number_text(allowed) +
-                         " (the paper assumes one target shared by all demonstrations)");
+    throw model::InputError(
+        files[worst], 0, "",
+        who(demos[worst], files[worst]) + "ends " + number_text(worst_distance) +
+            " away from the mean end point of all demos (the target); allowed: " +
+            number_text(options.end_tolerance_rel) + " x bounding-box diagonal " +
+            number_text(diagonal) + " = " + number_text(allowed) +
+            " (the paper assumes one target shared by all demonstrations)");
   }
 }
 
@@ -108,7 +110,7 @@ void check_set(const Demonstrations& demos, const std::vector<std::string>& file
 
 Demonstrations load_demonstrations(const std::vector<std::string>& paths,
                                    const LoadOptions& options) {
-  if (paths.empty()) throw InputError("input", 0, "", "no input files given");
+  if (paths.empty()) throw model::InputError("input", 0, "", "no input files given");
   Demonstrations all;
   std::vector<std::string> files;
   for (const std::string& path : paths) {
@@ -119,8 +121,8 @@ Demonstrations load_demonstrations(const std::vector<std::string>& paths,
     } else if (ext == ".csv") {
       loaded = load_csv(path, options);
     } else {
-      throw InputError(path, 0, "",
-                       "unknown file type '" + ext + "' (expected .mat (LASA) or .csv)");
+      throw model::InputError(path, 0, "",
+                              "unknown file type '" + ext + "' (expected .mat (LASA) or .csv)");
     }
     for (Demonstration& demo : loaded) {
       all.push_back(std::move(demo));

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 
 namespace bmds::trainer {
@@ -135,7 +135,7 @@ class MatReader {
   explicit MatReader(std::string path) : path_(std::move(path)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InputError(path_, 0, field, problem);
+    throw model::InputError(path_, 0, field, problem);
   }
 
   // A real, non-complex 2-D double matrix, as d x S (MATLAB and Eigen are both column-major).

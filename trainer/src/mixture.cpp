@@ -14,11 +14,13 @@ double log_mixture_density(const double* log_n, int num_k) {
   return top + std::log(sum) - std::log(static_cast<double>(num_k));
 }
 
-Mixture assemble(std::vector<GaussianRecord> gaussians, double alpha, DensityTable& training) {
+Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
+                 DensityTable& training) {
   Mixture m;
   m.gaussians = std::move(gaussians);
   // delta is not known before the densities: pack with a placeholder, then set it.
-  m.packed = pack_model(Eigen::VectorXd::Zero(m.gaussians.front().B.size()), m.gaussians, 1.0);
+  m.packed =
+      model::pack_model(Eigen::VectorXd::Zero(m.gaussians.front().B.size()), m.gaussians, 1.0);
   const auto columns = training.columns(m.gaussians, m.packed);
   const int num_k = m.size();
   std::vector<double> log_n(static_cast<size_t>(num_k));

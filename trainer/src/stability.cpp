@@ -28,10 +28,10 @@ double tally(ConditionCount& count, double value, double scale) {
   return relative;
 }
 
-using Vec = TrainerVector;
+using Vec = model::PackedState;
 
 // y = W^k v (W lower triangular, row-major), for v = x - mu_x^k or v = f.
-void apply_inv_chol(const TrainerView& view, int k, const double* v, double* y) {
+void apply_inv_chol(const model::PackedView& view, int k, const double* v, double* y) {
   const int d = view.dim;
   const double* w = view.inv_chol + k * d * d;
   for (int i = 0; i < d; ++i) {
@@ -42,7 +42,7 @@ void apply_inv_chol(const TrainerView& view, int k, const double* v, double* y) 
 }
 
 // (x - mu_x^k)^T (Sxx^k)^-1 f = (W^k (x - mu)) . (W^k f); *scale gets |W(x - mu)| |W f|.
-double mahalanobis_rate(const TrainerView& view, int k, const double* x, const double* f,
+double mahalanobis_rate(const model::PackedView& view, int k, const double* x, const double* f,
                         double* scale) {
   const int d = view.dim;
   double diff[kMaxDim], y[kMaxDim], z[kMaxDim];
@@ -60,7 +60,8 @@ double mahalanobis_rate(const TrainerView& view, int k, const double* x, const d
 }
 
 // log N_k for every k at x, and the gradient of log p: sum_k h_k (-(Sxx^k)^-1 (x - mu_x^k)).
-double log_p_and_gradient(const TrainerView& view, const Vec& x, double* log_n, Vec& gradient) {
+double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* log_n,
+                          Vec& gradient) {
   const int d = view.dim;
   const int num_k = view.num_gaussians;
   for (int k = 0; k < num_k; ++k) log_n[k] = log_density(view, k, x.data());
@@ -87,7 +88,7 @@ double log_p_and_gradient(const TrainerView& view, const Vec& x, double* log_n, 
 
 }  // namespace
 
-TrainerVector motion_direction(const Mixture& model, int region, const TrainerVector& x) {
+model::PackedState motion_direction(const Mixture& model, int region, const model::PackedState& x) {
   const int d = model.packed.dim;
   if (region == 0) return -x;
   if (region == model.size() - 1)
@@ -106,7 +107,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
                                              const MeshVerdicts* previous, const MergeScope* scope,
                                              MeshVerdicts* out) {
   StabilityResult result;
-  const TrainerView view = model.view();
+  const model::PackedView view = model.view();
   const int d = view.dim;
   const int num_k = model.size();
   std::vector<double> log_n(static_cast<size_t>(num_k));
@@ -144,7 +145,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   const double tiny = 1e-12 * diag_;
   const bool incremental = previous != nullptr && scope != nullptr;
   // delta = alpha x min p over the training points: D's core starts at b_core x min p.
-  TrainerView core_view = view;
+  model::PackedView core_view = view;
   core_view.log_delta_k += std::log(params_.b_core.value_or(params_.alpha) / params_.alpha);
   if (out) {
     out->nearest_id.assign(static_cast<size_t>(table_.size()), -1);
@@ -224,7 +225,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   }
   for (int k : ks) {
     if (k < 1 || k >= num_k) continue;
-    const GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
+    const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
     const Eigen::MatrixXd lower = g.sigma.topLeftCorner(d, d).llt().matrixL();
     Random rng(set_.seed ^ (static_cast<std::uint64_t>(g.first_sample) << 32) ^
                static_cast<std::uint64_t>(g.last_sample));
@@ -299,7 +300,7 @@ EdgeVerdicts StabilityChecker::edge_seeds(const Mixture& model, int count) {
 
 void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
                                   StabilityResult& result) const {
-  const TrainerView view = model.view();
+  const model::PackedView view = model.view();
   const int d = view.dim;
   const int num_k = model.size();
   const double log_delta = std::log(model.delta);

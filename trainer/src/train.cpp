@@ -86,7 +86,7 @@ class Trainer {
   }
 
   Mixture build(const std::vector<Range>& ranges) {
-    std::vector<GaussianRecord> gs;
+    std::vector<model::GaussianRecord> gs;
     gs.reserve(ranges.size());
     for (size_t k = 0; k < ranges.size(); ++k) gs.push_back(fit(ranges[k], k == 0));
     return finish(std::move(gs));
@@ -94,7 +94,7 @@ class Trainer {
 
   // Replaces Gaussians i and i+1 of `model` by one fitted on the union of their ranges.
   Mixture merge(const Mixture& model, int i) {
-    std::vector<GaussianRecord> gs = model.gaussians;
+    std::vector<model::GaussianRecord> gs = model.gaussians;
     const Range joined{gs[static_cast<size_t>(i)].first_sample - 1,
                        gs[static_cast<size_t>(i) + 1].last_sample - 1};
     gs[static_cast<size_t>(i)] = fit(joined, i == 0);
@@ -146,12 +146,12 @@ class Trainer {
   }
 
  private:
-  GaussianRecord fit(const Range& r, bool target) {
+  model::GaussianRecord fit(const Range& r, bool target) {
     if (!target) return fit_gaussian(fit_, r.first, r.second);
     return fit_target_gaussian(fit_, r.first, r.second, &a1_radius_);
   }
 
-  Mixture finish(std::vector<GaussianRecord> gs) {
+  Mixture finish(std::vector<model::GaussianRecord> gs) {
     set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
     return assemble(std::move(gs), params_.alpha, training_);
   }
@@ -174,7 +174,7 @@ std::string describe(const Mixture& m, const Accuracy& e) {
 // Points of D among the check points, evenly spread, for (d1).
 std::vector<Eigen::VectorXd> domain_starts(const Mixture& m, const CheckSet& set, int count) {
   std::vector<Eigen::VectorXd> inside;
-  const TrainerView view = m.view();
+  const model::PackedView view = m.view();
   for (Eigen::Index p = 0; p < set.points.cols(); ++p) {
     const auto ev = evaluate_centred(view, set.points.col(p).data());
     if (ev.in_domain) inside.push_back(set.points.col(p));
@@ -472,7 +472,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   }
 
   // The model file.
-  ModelFile& file = out.model;
+  model::ModelFile& file = out.model;
   file.dim = pre.dim;
   file.target = pre.target;
   file.alpha = params.alpha;

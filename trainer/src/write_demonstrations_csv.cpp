@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/model/atomic_write.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
 
 namespace bmds::trainer {
@@ -56,7 +56,7 @@ void write_demonstrations_csv(const Demonstrations& demos, const std::string& pa
       out += '\n';
     }
   }
-  write_file_atomically(path, out);
+  model::write_file_atomically(path, out);
 }
 
 }  // namespace bmds::trainer

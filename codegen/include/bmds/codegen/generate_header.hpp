@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 namespace bmds::codegen {
 
@@ -25,6 +25,6 @@ bool is_valid_model_name(const std::string& name);
 /// The header's text. Deterministic: the same model and options give the same bytes. Throws
 /// std::invalid_argument for a bad name or a value that is NaN/Inf (or overflows float).
 /// Does not validate the model: call validate_model() first.
-std::string generate_header(const trainer::ModelFile& model, const HeaderOptions& options);
+std::string generate_header(const model::ModelFile& model, const HeaderOptions& options);
 
 }  // namespace bmds::codegen

@@ -3,14 +3,14 @@
 #pragma once
 
 #include "bmds/evaluation/motion_model.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
 
 namespace bmds::evaluation {
 
 class BmModel final : public MotionModel {
  public:
-  explicit BmModel(const trainer::ModelFile& model);
+  explicit BmModel(const model::ModelFile& model);
 
   std::string name() const override { return "BM"; }
   int dim() const override { return packed_.dim; }
@@ -20,11 +20,11 @@ class BmModel final : public MotionModel {
   Eigen::VectorXd velocity(const Eigen::VectorXd& xi) const override;
   /// xi in the domain D of Eq. 4.
   bool in_domain(const Eigen::VectorXd& xi) const;
-  const trainer::ModelFile& file() const { return file_; }
+  const model::ModelFile& file() const { return file_; }
 
  private:
-  trainer::ModelFile file_;
-  trainer::PackedModel packed_;
+  model::ModelFile file_;
+  model::PackedModel packed_;
 };
 
 }  // namespace bmds::evaluation

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "bmds/evaluation/motion_model.hpp"
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/packed_model.hpp"
 
 namespace bmds::evaluation {
 
@@ -47,7 +47,7 @@ class GmrEm final : public MotionModel {
  private:
   int dim_ = 0;
   JointGmm gmm_;
-  trainer::PackedModel packed_;
+  model::PackedModel packed_;
 };
 
 }  // namespace bmds::evaluation

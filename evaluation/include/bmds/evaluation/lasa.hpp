@@ -18,7 +18,7 @@ std::optional<std::string> find_lasa_mat_dir();
 std::vector<std::string> list_lasa_shapes(const std::string& dir);
 
 /// The demonstrations of one LASA .mat file (trainer::load_mat), which must hold velocities.
-/// Throws trainer::InputError naming the file and field.
+/// Throws model::InputError naming the file and field.
 trainer::Demonstrations read_lasa_mat(const std::string& path);
 
 /// Every `step`-th sample of each demo (the LASA train/test protocol uses step 2).

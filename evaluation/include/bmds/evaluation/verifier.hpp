@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bmds/evaluation/motion_model.hpp"
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 namespace bmds::evaluation {
 
@@ -21,7 +21,7 @@ struct Box {
 Box demos_box(const trainer::Demonstrations& demos);
 /// The box of a model file without its demos: `report.box_min/box_max` when present, else the
 /// extent of the Gaussians' mu_x and the target.
-Box model_box(const trainer::ModelFile& model);
+Box model_box(const model::ModelFile& model);
 /// Each side grown by fraction/2 of its length (fraction 0.5: 50% larger, same centre).
 Box enlarge(const Box& box, double fraction);
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/packed_model.hpp"
 
 namespace bmds::trainer {
 
@@ -22,8 +22,8 @@ class DensityTable {
   Eigen::Index size() const { return points_.cols(); }
 
   /// Columns of log N_k for every Gaussian of `model` (ranges identify them).
-  std::vector<const Eigen::VectorXd*> columns(const std::vector<GaussianRecord>& gaussians,
-                                              const PackedModel& packed);
+  std::vector<const Eigen::VectorXd*> columns(const std::vector<model::GaussianRecord>& gaussians,
+                                              const model::PackedModel& packed);
 
  private:
   Eigen::MatrixXd points_;

@@ -4,22 +4,23 @@
 
 #include <vector>
 
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/trainer/density_table.hpp"
-#include "bmds/trainer/model_file.hpp"
-#include "bmds/trainer/packed_model.hpp"
 
 namespace bmds::trainer {
 
 struct Mixture {
-  std::vector<GaussianRecord> gaussians;  ///< G^1 ... G^K, with G^1's bias already set
-  PackedModel packed;
+  std::vector<model::GaussianRecord> gaussians;  ///< G^1 ... G^K, with G^1's bias already set
+  model::PackedModel packed;
   double delta = 0.0;
-  TrainerView view() const { return packed.view(); }
+  model::PackedView view() const { return packed.view(); }
   int size() const { return static_cast<int>(gaussians.size()); }
 };
 
 /// Packs the Gaussians and sets delta from the training points (the aligned samples).
-Mixture assemble(std::vector<GaussianRecord> gaussians, double alpha, DensityTable& training);
+Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
+                 DensityTable& training);
 
 /// log p(x) of Eq. 4 (equal weights) from the log densities of every Gaussian.
 double log_mixture_density(const double* log_n, int num_k);

@@ -106,6 +106,6 @@ class StabilityChecker {
 
 /// The direction "along the motion" in subregion `region` (0-based) at x: towards the target
 /// in Omega^1, v^K in Omega^K, from mu_x^(k+1) to mu_x^k in between.
-TrainerVector motion_direction(const Mixture& model, int region, const TrainerVector& x);
+model::PackedState motion_direction(const Mixture& model, int region, const model::PackedState& x);
 
 }  // namespace bmds::trainer

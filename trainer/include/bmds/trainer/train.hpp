@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "bmds/model/model_file.hpp"
 #include "bmds/trainer/demonstration.hpp"
-#include "bmds/trainer/model_file.hpp"
 #include "bmds/trainer/parameters.hpp"
 
 namespace bmds::trainer {
@@ -19,7 +19,7 @@ class TrainingError : public std::runtime_error {
 };
 
 struct TrainingResult {
-  ModelFile model;                    ///< ready to write (no wall time inside: reproducible)
+  model::ModelFile model;             ///< ready to write (no wall time inside: reproducible)
   double seconds = 0.0;               ///< wall time of training
   std::vector<std::string> warnings;  ///< preprocessing warnings, d2 leftovers, backtracking
 };

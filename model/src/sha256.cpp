@@ -1,6 +1,6 @@
-#include "bmds/trainer/sha256.hpp"
+#include "bmds/model/sha256.hpp"
 
-namespace bmds::trainer {
+namespace bmds::model {
 namespace {
 
 constexpr std::array<std::uint32_t, 64> kRound = {
@@ -91,4 +91,4 @@ std::string Sha256::hex_digest() {
   return out;
 }
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

@@ -1,4 +1,4 @@
-#include "bmds/codegen/validate_model.hpp"
+#include "bmds/model/validate_model.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -6,16 +6,15 @@
 #include <random>
 #include <sstream>
 
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
-#include "bmds/trainer/input_error.hpp"
-#include "bmds/trainer/packed_model.hpp"
 
-namespace bmds::codegen {
+namespace bmds::model {
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using trainer::InputError;
 
 std::string gaussian_field(int k, const std::string& key) {
   return "gaussians[" + std::to_string(k) + "]." + key;
@@ -40,8 +39,8 @@ bool close(const MatrixXd& got, const MatrixXd& want, double tolerance) {
 constexpr double kBand = 1e-9;
 
 struct Sampler {
-  const trainer::ModelFile& model;
-  const trainer::TrainerView view;
+  const ModelFile& model;
+  const PackedView view;
   std::mt19937_64 rng;
   ValidationReport report;
   int failures_b = 0, failures_c = 0;
@@ -49,7 +48,7 @@ struct Sampler {
 
   bool on_boundary(const double* x, const Evaluation<double, Eigen::Dynamic>& e) const {
     const int num_k = view.num_gaussians;
-    double log_n[trainer::kTrainerMaxK];
+    double log_n[kPackedMaxK];
     double best = -INFINITY, second = -INFINITY;
     int nearest = 0;
     for (int k = 0; k < num_k; ++k) {
@@ -154,7 +153,7 @@ struct Sampler {
 
 }  // namespace
 
-ValidationReport validate_model(const trainer::ModelFile& model, const std::string& file,
+ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options) {
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
@@ -219,9 +218,8 @@ ValidationReport validate_model(const trainer::ModelFile& model, const std::stri
                number_text(max_eig) + " >= 0");
   }
 
-  const trainer::PackedModel packed =
-      trainer::pack_model(model.target, model.gaussians, model.delta);
-  const trainer::TrainerView view = packed.view();
+  const PackedModel packed = pack_model(model.target, model.gaussians, model.delta);
+  const PackedView view = packed.view();
   // (a): the evaluated blend at the target vanishes (up to rounding), in Omega^1 and D.
   {
     const double zero[kMaxDim] = {};
@@ -278,4 +276,4 @@ ValidationReport validate_model(const trainer::ModelFile& model, const std::stri
   return sampler.report;
 }
 
-}  // namespace bmds::codegen
+}  // namespace bmds::model

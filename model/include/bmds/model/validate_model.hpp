@@ -1,12 +1,13 @@
-// Checks a model before code is generated for it, so a header never ships a model that is
-// malformed or visibly unstable. Throws trainer::InputError naming the file and the field.
+// Checks a model file's contents, so that no header is generated for a model that is malformed
+// or visibly unstable (bmds codegen runs it before it writes anything). Throws InputError naming
+// the file and the field.
 #pragma once
 
 #include <string>
 
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
-namespace bmds::codegen {
+namespace bmds::model {
 
 struct ValidationOptions {
   int samples_per_gaussian = 200;  ///< sampled checks of Theorem 1 (b) and (c); 0 skips them
@@ -33,7 +34,7 @@ struct ValidationReport {
 /// (e) the symmetric part of A^1 negative definite; and on sampled points (b) and (c) as the
 /// trainer states them (docs/codegen.md): violations there are counted in the report, and
 /// refused only with options.strict. `file` is used in messages only.
-ValidationReport validate_model(const trainer::ModelFile& model, const std::string& file,
+ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options = {});
 
-}  // namespace bmds::codegen
+}  // namespace bmds::model

@@ -1,4 +1,4 @@
-#include "bmds/trainer/atomic_write.hpp"
+#include "bmds/model/atomic_write.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace bmds::trainer {
+namespace bmds::model {
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string temp = path + ".tmp." + std::to_string(::getpid());
@@ -31,4 +31,4 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

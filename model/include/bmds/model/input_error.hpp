@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace bmds::trainer {
+namespace bmds::model {
 
 class InputError : public std::runtime_error {
  public:
@@ -32,4 +32,4 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace bmds::trainer {
+namespace bmds::model {
 
 class Sha256 {
  public:
@@ -31,4 +31,4 @@ class Sha256 {
   std::uint64_t total_bytes_ = 0;
 };
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace bmds::trainer {
+namespace bmds::model {
 
 inline constexpr const char* kModelFormat = "bmds-model";
 inline constexpr int kModelFormatVersion = 1;
@@ -42,4 +42,4 @@ void write_model_file(const std::string& path, const ModelFile& model);
 /// naming the file and the JSON path of the offending field.
 ModelFile read_model_file(const std::string& path);
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

@@ -1,14 +1,14 @@
-#include "bmds/trainer/packed_model.hpp"
+#include "bmds/model/packed_model.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace bmds::trainer {
+namespace bmds::model {
 
-TrainerView PackedModel::view() const {
-  return TrainerView{
+PackedView PackedModel::view() const {
+  return PackedView{
       dim,      num_gaussians, target.data(), mu_x.data(), inv_chol.data(), log_norm.data(),
       A.data(), B.data(),      normal.data(), log_delta_k};
 }
@@ -46,8 +46,8 @@ PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<Gaussian
                        double delta) {
   const int d = static_cast<int>(target.size());
   const int num_k = static_cast<int>(gaussians.size());
-  if (num_k < 1 || num_k > kTrainerMaxK) {
-    throw std::invalid_argument("a model needs 1 to " + std::to_string(kTrainerMaxK) +
+  if (num_k < 1 || num_k > kPackedMaxK) {
+    throw std::invalid_argument("a model needs 1 to " + std::to_string(kPackedMaxK) +
                                 " Gaussians, got " + std::to_string(num_k));
   }
   if (!(delta > 0.0) || !std::isfinite(delta)) {
@@ -68,4 +68,4 @@ PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<Gaussian
   return p;
 }
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

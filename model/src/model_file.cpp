@@ -1,13 +1,13 @@
-#include "bmds/trainer/model_file.hpp"
+#include "bmds/model/model_file.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "bmds/trainer/atomic_write.hpp"
-#include "bmds/trainer/input_error.hpp"
+#include "bmds/model/atomic_write.hpp"
+#include "bmds/model/input_error.hpp"
 
-namespace bmds::trainer {
+namespace bmds::model {
 namespace {
 
 using nlohmann::json;
@@ -154,4 +154,4 @@ ModelFile read_model_file(const std::string& path) {
   return model;
 }
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model

@@ -1,21 +1,22 @@
 // A trained model packed into the runtime's flat layout (runtime/model_view.hpp), with the
 // numerics folded offline: inverse Cholesky factors of Sxx^k and log-normalizers.
-// Shared by the trainer (its checks evaluate this view) and the code generator (it prints it).
+// Shared by the trainer (its checks evaluate this view), the model validator and the code
+// generator (it prints it).
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "bmds/model/model_file.hpp"
 #include "bmds/runtime/model_view.hpp"
-#include "bmds/trainer/model_file.hpp"
 
-namespace bmds::trainer {
+namespace bmds::model {
 
-/// Capacity of the trainer's view: the initial model has one Gaussian per aligned index.
-inline constexpr int kTrainerMaxK = 2048;
-using TrainerView = ModelView<double, Eigen::Dynamic, kTrainerMaxK>;
+/// Capacity of the packed view: the trainer's initial model has one Gaussian per aligned index.
+inline constexpr int kPackedMaxK = 2048;
+using PackedView = ModelView<double, Eigen::Dynamic, kPackedMaxK>;
 /// A state of at most kMaxDim entries that never touches the heap (hot loops of the checks).
-using TrainerVector = StateVector<double, Eigen::Dynamic>;
+using PackedState = StateVector<double, Eigen::Dynamic>;
 
 struct PackedModel {
   int dim = 0;
@@ -24,7 +25,7 @@ struct PackedModel {
   double log_delta_k = 0.0;
 
   /// A view over this storage; valid while *this lives and is not modified.
-  TrainerView view() const;
+  PackedView view() const;
 };
 
 /// Packs Gaussians (G^1 first) with the domain threshold delta. Throws std::invalid_argument
@@ -35,4 +36,4 @@ PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<Gaussian
 /// The log-density data of one Gaussian alone (used to update a packed model in place).
 void pack_gaussian(const GaussianRecord& gaussian, int index, PackedModel& packed);
 
-}  // namespace bmds::trainer
+}  // namespace bmds::model
