@@ -20,10 +20,13 @@ kdir=$("$here/prepare_kernel.sh" "$cache")
 "$here/build_initramfs.sh" "$kdir" "$work/initramfs.cpio.gz" "$@"
 prepared=$(date +%s.%N)
 marker=$(od -An -N8 -tx1 /dev/urandom | tr -d ' \n')
+# no_timer_check: at boot the kernel checks that timer interrupts arrive within a few loops of
+# the emulated CPU; on a busy host the emulated guest is too slow for it and the kernel panics
+# ("IO-APIC + timer doesn't work"). The check tests the (virtual) hardware, not our programs.
 set +e
 timeout 300 "$qemu" -kernel "$kdir/vmlinux" -initrd "$work/initramfs.cpio.gz" \
   -bios /usr/share/qemu/qboot.rom -nographic -nodefaults -serial stdio -monitor none \
-  -m 256M -no-reboot -append "console=ttyS0 quiet panic=-1 bmds.marker=$marker" \
+  -m 256M -no-reboot -append "console=ttyS0 quiet panic=-1 no_timer_check bmds.marker=$marker" \
   < /dev/null 2>&1 | tee "$work/console.log"
 set -e
 end=$(date +%s.%N)
