@@ -9,14 +9,19 @@ add_library(bmds_trainer STATIC
   src/density_table.cpp
   src/example_demonstrations.cpp
   src/gaussian_fit.cpp
+  src/initial_model.cpp
   src/load_csv.cpp
   src/load_demonstrations.cpp
   src/load_mat.cpp
+  src/merge_step.cpp
   src/mixture.cpp
+  src/mixture_builder.cpp
   src/patterns.cpp
   src/preprocess.cpp
+  src/restart.cpp
   src/stability.cpp
   src/train.cpp
+  src/training_report.cpp
   src/write_demonstrations_csv.cpp
 )
 add_library(bmds::trainer ALIAS bmds_trainer)

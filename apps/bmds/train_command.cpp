@@ -61,29 +61,26 @@ nlohmann::json describe_input(const std::vector<std::string>& paths) {
 }
 
 void print_summary(const trainer::TrainingResult& result, const std::string& output) {
-  const nlohmann::json& r = result.model.report;
-  const nlohmann::json& v = r["validation"];
-  const nlohmann::json& c = r["convergence"];
+  const trainer::TrainingReport& r = result.report;
+  const trainer::CheckCounts& v = r.validation.counts;
+  const trainer::RejectionCounts& rej = r.merges.rejections;
   std::cout << std::setprecision(4) << "bmds train: wrote " << output << "\n"
-            << "  K = " << r["K"] << " Gaussians (initial " << r["K_initial"] << ")\n"
-            << "  e_bar = " << r["e_bar"].get<double>() << " (mean of square roots; literal form "
-            << r["e_bar_literal"].get<double>() << "), e_max = " << r["e_max"].get<double>()
-            << ", initial " << r["e_bar_initial"].get<double>() << "\n"
-            << "  merges: " << r["merges_accepted"] << " accepted of " << r["merge_attempts"]
-            << " attempts; rejected by accuracy " << r["rejections"]["accuracy"] << ", (b) "
-            << r["rejections"]["b"] << ", (c) " << r["rejections"]["c"] << ", (d2) "
-            << r["rejections"]["d2"] << "\n"
-            << "  validation on " << v["points"] << " fresh points: (a) "
-            << (v["a"].get<bool>() ? "holds" : "FAILS") << ", (b) " << v["b"]["failed"]
-            << " failed of " << v["b"]["checked"] << " (" << v["b_rim_points"]
-            << " more in D's rim, not required), (c) " << v["c"]["failed"] << " failed of "
-            << v["c"]["checked"] << ", (d2) " << v["d2"]["failed"] << " failed of "
-            << v["edge_points"] << " edge points, (e) " << (v["e"].get<bool>() ? "holds" : "FAILS")
-            << "\n"
-            << "  convergence: " << c["converged"] << "/" << c["starts"]
-            << " starts reach the target (slowest " << c["slowest_s"].get<double>()
-            << " s), D in/out switches " << c["domain_switches"] << "\n"
-            << "  max|eig(A^1)| = " << r["a1_spectral_radius"].get<double>()
+            << "  K = " << r.K << " Gaussians (initial " << r.K_initial << ")\n"
+            << "  e_bar = " << r.e_bar << " (mean of square roots; literal form " << r.e_bar_literal
+            << "), e_max = " << r.e_max << ", initial " << r.e_bar_initial << "\n"
+            << "  merges: " << r.merges.accepted << " accepted of " << r.merges.attempts
+            << " attempts; rejected by accuracy " << rej.accuracy << ", (b) " << rej.b << ", (c) "
+            << rej.c << ", (d2) " << rej.d2 << "\n"
+            << "  validation on " << r.validation.points << " fresh points: (a) "
+            << (r.validation.a ? "holds" : "FAILS") << ", (b) " << v.b.failed << " failed of "
+            << v.b.checked << " (" << r.validation.b_rim_points
+            << " more in D's rim, not required), (c) " << v.c.failed << " failed of " << v.c.checked
+            << ", (d2) " << v.d2.failed << " failed of " << v.edge_points << " edge points, (e) "
+            << (r.validation.e ? "holds" : "FAILS") << "\n"
+            << "  convergence: " << r.convergence.converged << "/" << r.convergence.starts
+            << " starts reach the target (slowest " << r.convergence.slowest_s
+            << " s), D in/out switches " << r.convergence.domain_switches << "\n"
+            << "  max|eig(A^1)| = " << r.a1_spectral_radius
             << " (Euler step must stay below 2/that)\n"
             << "  wall time " << result.seconds << " s\n";
   for (const std::string& w : result.warnings) std::cerr << "bmds train: warning: " << w << "\n";

@@ -74,17 +74,14 @@ int main(int argc, char** argv) {
       const TrainingResult result = train(demos, params);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const nlohmann::json& r = result.model.report;
-      const nlohmann::json& v = r["validation"];
+      const TrainingReport& r = result.report;
+      const CheckCounts& v = r.validation.counts;
       std::printf("| %s | %d | %.4f | %.4f | %.4f | %.2f | %ld | %ld | %ld / %ld / %ld | %d/%d |\n",
-                  shape.c_str(), r["K"].get<int>(), r["e_bar"].get<double>(),
-                  r["e_bar_literal"].get<double>(), r["e_max"].get<double>(), seconds,
-                  r["merge_attempts"].get<long>(), r["merges_accepted"].get<long>(),
-                  v["b"]["failed"].get<long>(), v["c"]["failed"].get<long>(),
-                  v["d2"]["failed"].get<long>(), r["convergence"]["converged"].get<int>(),
-                  r["convergence"]["starts"].get<int>());
-      sum_k += r["K"].get<int>();
-      sum_e += r["e_bar"].get<double>();
+                  shape.c_str(), r.K, r.e_bar, r.e_bar_literal, r.e_max, seconds, r.merges.attempts,
+                  r.merges.accepted, v.b.failed, v.c.failed, v.d2.failed, r.convergence.converged,
+                  r.convergence.starts);
+      sum_k += r.K;
+      sum_e += r.e_bar;
       sum_s += seconds;
       max_s = std::max(max_s, seconds);
       ++trained;

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/check_set.hpp"
+#include "bmds/trainer/random.hpp"
 
 namespace bmds::trainer {
 
@@ -18,6 +20,56 @@ double stable_step(const Mixture& model, double demo_dt_s) {
     if (mag2 > 0.0) dt = std::min(dt, re / mag2);  // half of the Euler stability bound
   }
   return dt;
+}
+
+IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
+                                         const TrainParameters& params) {
+  IntegrationSettings s;
+  s.dt_s = stable_step(model, demos.mean_dt);
+  s.max_time_s = 20.0 * demos.max_duration;
+  s.radius = params.converge_radius * demos.diag;
+  return s;
+}
+
+std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
+                                                const TrainParameters& params, std::uint64_t seed) {
+  std::vector<Eigen::VectorXd> starts = demos.starts;
+  Eigen::VectorXd lo, hi;
+  enlarged_box(demos, 1.5, lo, hi);
+  const int d = demos.dim;
+  if (d <= 2) {
+    const int n = params.convergence_grid;
+    const int total = d == 1 ? n : n * n;
+    for (int p = 0; p < total; ++p) {
+      Eigen::VectorXd x(d);
+      x[0] = lo[0] + (hi[0] - lo[0]) * (p % n) / (n - 1);
+      if (d == 2) x[1] = lo[1] + (hi[1] - lo[1]) * (p / n) / (n - 1);
+      starts.push_back(x);
+    }
+  } else {
+    Random rng(seed);
+    for (int p = 0; p < params.convergence_random; ++p) {
+      Eigen::VectorXd x(d);
+      for (int j = 0; j < d; ++j) x[j] = rng.uniform(lo[j], hi[j]);
+      starts.push_back(x);
+    }
+  }
+  return starts;
+}
+
+std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::MatrixXd& points,
+                                           int count) {
+  std::vector<Eigen::VectorXd> inside;
+  const model::PackedView view = model.view();
+  for (Eigen::Index p = 0; p < points.cols(); ++p) {
+    const auto ev = evaluate_centred(view, points.col(p).data());
+    if (ev.in_domain) inside.push_back(points.col(p));
+  }
+  std::vector<Eigen::VectorXd> picked;
+  if (inside.empty()) return picked;
+  const size_t n = std::min(inside.size(), static_cast<size_t>(count));
+  for (size_t i = 0; i < n; ++i) picked.push_back(inside[i * inside.size() / n]);
+  return picked;
 }
 
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <vector>
 
 #include "bmds/trainer/mixture.hpp"
+#include "bmds/trainer/parameters.hpp"
+#include "bmds/trainer/training_data.hpp"
 
 namespace bmds::trainer {
 
@@ -27,6 +30,21 @@ struct IntegrationSettings {
 /// A step size that keeps Euler stable on the fallback A^1 xi (every eigenvalue lambda needs
 /// dt < 2 |Re lambda| / |lambda|^2; half of that is taken), capped at the demos' sample period.
 double stable_step(const Mixture& model, double demo_dt_s);
+
+/// The settings of the checks: that step, at most 20 x the longest demo's duration, success
+/// within converge_radius x L of the target.
+IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
+                                         const TrainParameters& params);
+
+/// Starts of the final convergence check (target-centred): every demo's first point, then in
+/// d <= 2 a grid over the demo box x 1.5, in d > 2 random starts in it.
+std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
+                                                const TrainParameters& params, std::uint64_t seed);
+
+/// Starts of (d1): up to `count` of `points` (d x P, target-centred) that lie in D, evenly
+/// spread over them.
+std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::MatrixXd& points,
+                                           int count);
 
 /// Integrates from every start (target-centred). Stops a trajectory when it reaches the ball.
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,

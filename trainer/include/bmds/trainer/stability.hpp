@@ -11,14 +11,9 @@
 #include "bmds/trainer/density_table.hpp"
 #include "bmds/trainer/mixture.hpp"
 #include "bmds/trainer/parameters.hpp"
+#include "bmds/trainer/training_report.hpp"
 
 namespace bmds::trainer {
-
-struct ConditionCount {
-  long checked = 0;   ///< points where the condition applies
-  long failed = 0;    ///< points where it is violated beyond the tolerance
-  long boundary = 0;  ///< points within the tolerance band (|value| <= 1e-9 x scale): not failures
-};
 
 struct StabilityResult {
   long b_rim_points = 0;        ///< points of D's rim, where (b) is not required

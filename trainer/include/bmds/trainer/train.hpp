@@ -9,6 +9,7 @@
 #include "bmds/model/model_file.hpp"
 #include "bmds/trainer/demonstration.hpp"
 #include "bmds/trainer/parameters.hpp"
+#include "bmds/trainer/training_report.hpp"
 
 namespace bmds::trainer {
 
@@ -20,6 +21,7 @@ class TrainingError : public std::runtime_error {
 
 struct TrainingResult {
   model::ModelFile model;             ///< ready to write (no wall time inside: reproducible)
+  TrainingReport report;              ///< what model.parameters and model.report hold
   double seconds = 0.0;               ///< wall time of training
   std::vector<std::string> warnings;  ///< preprocessing warnings, d2 leftovers, backtracking
 };

@@ -1,0 +1,51 @@
+// Mixtures of Algorithm 1 built from aligned sample ranges: the initial model (Eq. 13, one
+// Gaussian per aligned index) and the model after merging one adjacent pair, with their error.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "bmds/trainer/accuracy.hpp"
+#include "bmds/trainer/density_table.hpp"
+#include "bmds/trainer/gaussian_fit.hpp"
+#include "bmds/trainer/mixture.hpp"
+#include "bmds/trainer/parameters.hpp"
+#include "bmds/trainer/training_data.hpp"
+
+namespace bmds::trainer {
+
+using SampleRange = std::pair<int, int>;  ///< 0-based aligned indices, inclusive
+
+class MixtureBuilder {
+ public:
+  MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemos& aligned,
+                 const TrainParameters& params);
+
+  /// G^1 covers the last ~2% of the motion, G^K the first ~3%, one Gaussian per aligned index
+  /// in between.
+  std::vector<SampleRange> initial_ranges() const;
+
+  /// One Gaussian per range (the first is G^1), with G^1's bias and delta set.
+  Mixture build(const std::vector<SampleRange>& ranges);
+
+  /// `model` with Gaussians i and i+1 replaced by one fitted on the union of their ranges.
+  Mixture merge(const Mixture& model, int i);
+
+  /// Eq. 3 over the aligned samples (their densities are cached per Gaussian).
+  Accuracy error(const Mixture& model);
+
+  /// max|eig(A^1)| of the last G^1 fitted.
+  double a1_radius() const { return a1_radius_; }
+
+ private:
+  model::GaussianRecord fit(const SampleRange& range, bool target);
+  Mixture finish(std::vector<model::GaussianRecord> gaussians);
+
+  const AlignedDemos& aligned_;
+  const TrainParameters& params_;
+  FitContext fit_;
+  DensityTable training_;
+  double a1_radius_ = 0.0;
+};
+
+}  // namespace bmds::trainer

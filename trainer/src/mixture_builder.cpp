@@ -1,0 +1,56 @@
+#include "bmds/trainer/mixture_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bmds::trainer {
+
+MixtureBuilder::MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemos& aligned,
+                               const TrainParameters& params)
+    : aligned_(aligned),
+      params_(params),
+      fit_{aligned, params, demos.diag, demos.v_max},
+      training_(training_points(aligned)) {}
+
+std::vector<SampleRange> MixtureBuilder::initial_ranges() const {
+  const int t = aligned_.num_samples;
+  const int n_end = std::max(2, 1 + static_cast<int>(std::lround(params_.end_fraction * (t - 1))));
+  const int n_start =
+      std::max(2, 1 + static_cast<int>(std::lround(params_.start_fraction * (t - 1))));
+  std::vector<SampleRange> ranges{{0, n_end - 1}};
+  for (int i = n_end; i < t - n_start; ++i) ranges.emplace_back(i, i);
+  ranges.emplace_back(t - n_start, t - 1);
+  return ranges;
+}
+
+Mixture MixtureBuilder::build(const std::vector<SampleRange>& ranges) {
+  std::vector<model::GaussianRecord> gs;
+  gs.reserve(ranges.size());
+  for (size_t k = 0; k < ranges.size(); ++k) gs.push_back(fit(ranges[k], k == 0));
+  return finish(std::move(gs));
+}
+
+Mixture MixtureBuilder::merge(const Mixture& model, int i) {
+  std::vector<model::GaussianRecord> gs = model.gaussians;
+  const size_t at = static_cast<size_t>(i);
+  const SampleRange joined{gs[at].first_sample - 1, gs[at + 1].last_sample - 1};
+  gs[at] = fit(joined, i == 0);
+  gs.erase(gs.begin() + i + 1);
+  return finish(std::move(gs));
+}
+
+Accuracy MixtureBuilder::error(const Mixture& model) {
+  return accuracy(model, aligned_, training_, params_);
+}
+
+model::GaussianRecord MixtureBuilder::fit(const SampleRange& range, bool target) {
+  if (!target) return fit_gaussian(fit_, range.first, range.second);
+  return fit_target_gaussian(fit_, range.first, range.second, &a1_radius_);
+}
+
+Mixture MixtureBuilder::finish(std::vector<model::GaussianRecord> gs) {
+  set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
+  return assemble(std::move(gs), params_.alpha, training_);
+}
+
+}  // namespace bmds::trainer

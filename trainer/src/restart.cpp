@@ -1,0 +1,146 @@
+#include "bmds/trainer/restart.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "bmds/trainer/random.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+constexpr int kMaxBacktracks = 10;  // rounds of final check and backtracking per restart
+
+std::string describe(const Mixture& m, const Accuracy& e) {
+  std::ostringstream os;
+  os << "K = " << m.size() << ", e_bar = " << e.mean_sqrt << " (literal " << e.literal << ")";
+  return os.str();
+}
+
+}  // namespace
+
+Restart::Restart(MixtureBuilder& builder, TrainingChecks& checks, const InitialModel& initial,
+                 const PreprocessedDemos& demos, const TrainParameters& params,
+                 const ProgressFn& progress)
+    : builder_(builder),
+      checks_(checks),
+      initial_(initial),
+      demos_(demos),
+      params_(params),
+      progress_(progress),
+      step_(builder, checks.check, params, initial.e_max, initial.checks.d2.failed) {}
+
+RestartOutcome Restart::run(int restart) {
+  Random rng(Random::mix(params_.seed) + static_cast<std::uint64_t>(restart));
+  RestartOutcome run;
+  std::vector<MergeState> history{
+      MergeState{initial_.model, checks_.initial_mesh, initial_.edge, {}}};
+  Tried tried;
+  for (int round = 0;; ++round) {
+    merge_all(restart, rng, history, tried, run.merges);
+    if (acceptable(history.back().model, run.convergence)) break;
+    if (history.size() == 1) break;  // the initial model itself fails: nothing to undo
+    backtrack(history, tried, run);
+    if (round + 1 == kMaxBacktracks) break;
+  }
+  run.model = history.back().model;
+  run.error = builder_.error(run.model);
+  say("restart " + std::to_string(restart + 1) + " done: " + describe(run.model, run.error) + ", " +
+      std::to_string(run.merges.attempts) + " attempts, " + std::to_string(run.merges.accepted) +
+      " accepted, " + std::to_string(run.convergence.converged) + "/" +
+      std::to_string(run.convergence.starts) + " starts converge");
+  return run;
+}
+
+// Algorithm 1: random untried adjacent pairs until none is left.
+void Restart::merge_all(int restart, Random& rng, std::vector<MergeState>& history, Tried& tried,
+                        MergeCounts& counts) {
+  for (;;) {
+    const MergeState& now = history.back();
+    std::vector<int> untried;
+    for (int i = 0; i + 1 < now.model.size(); ++i) {
+      if (tried.count(pair_key(now.model, i)) == 0) untried.push_back(i);
+    }
+    if (untried.empty()) return;
+    const int i = untried[rng.index(untried.size())];
+    ++counts.attempts;
+    MergeState next;
+    Accuracy error;
+    const Verdict verdict = step_.try_merge(now, i, next, error);
+    next.key = pair_key(now.model, i);
+    if (verdict != Verdict::kAccepted) {
+      count_rejection(verdict, counts.rejections);
+      tried.insert(next.key);
+      continue;
+    }
+    ++counts.accepted;
+    history.push_back(std::move(next));
+    if (counts.accepted % 10 == 0) {
+      say("restart " + std::to_string(restart + 1) + ": " + std::to_string(counts.accepted) +
+          " merges, " + describe(history.back().model, error));
+    }
+  }
+}
+
+// The sampled checks are not a proof: a restart's model must also converge from every start
+// and pass (a), (b), (c), (e) on the acceptance set.
+bool Restart::acceptable(const Mixture& model, ConvergenceResult& convergence) {
+  convergence = simulate(model, checks_.starts, integration_settings(model, demos_, params_));
+  if (!convergence.all()) return false;
+  const long budget = checks_.acceptance_budget;
+  return checks_.acceptance.check_core(model, {}, true, budget).core_passed(budget);
+}
+
+// Undoes the merges after the last acceptable state, forbids the one that broke it, and adds
+// the acceptance set's (b) violations to the check set, so that later merges are checked there
+// too (else the same kind of merge fails again at the end).
+void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartOutcome& run) {
+  const Eigen::MatrixXd missed = run.convergence.all()
+                                     ? checks_.acceptance.failing_points(history.back().model)
+                                     : Eigen::MatrixXd(demos_.dim, 0);
+  // Binary search: later states build on earlier ones.
+  size_t good = 0, bad = history.size() - 1;
+  while (bad - good > 1) {
+    const size_t mid = (good + bad) / 2;
+    ConvergenceResult ignored;
+    (acceptable(history[mid].model, ignored) ? good : bad) = mid;
+  }
+  tried.insert(history[good + 1].key);
+  run.merges.backtracked += static_cast<int>(history.size() - 1 - good);
+  history.resize(good + 1);
+  // The search assumes that a state fails when an earlier one does; if not, walk back.
+  while (!acceptable(history.back().model, run.convergence) && history.size() > 1) {
+    history.pop_back();
+    ++run.merges.backtracked;
+  }
+  if (missed.cols() > 0) {
+    checks_.check.add_points(missed);
+    checks_.initial_mesh = full_mesh(initial_.model);
+  }
+  history.back().mesh = full_mesh(history.back().model);
+}
+
+// Verdicts of every check point for `model`, after the check set has grown.
+MeshVerdicts Restart::full_mesh(const Mixture& model) {
+  MeshVerdicts mesh;
+  checks_.check.check_core(model, {}, false, 0, nullptr, nullptr, &mesh);
+  return mesh;
+}
+
+// A tried pair is identified by its two sample ranges and, with context_keys, by its
+// neighbours' too: the checks of a merge depend on the pairs it forms with them.
+std::vector<int> Restart::pair_key(const Mixture& model, int i) const {
+  std::vector<int> key;
+  const int lo = *params_.context_keys ? std::max(0, i - 1) : i;
+  const int hi = *params_.context_keys ? std::min(model.size() - 1, i + 2) : i + 1;
+  for (int j = lo; j <= hi; ++j) {
+    key.push_back(model.gaussians[static_cast<size_t>(j)].first_sample);
+    key.push_back(model.gaussians[static_cast<size_t>(j)].last_sample);
+  }
+  return key;
+}
+
+void Restart::say(const std::string& line) const {
+  if (progress_) progress_(line);
+}
+
+}  // namespace bmds::trainer
