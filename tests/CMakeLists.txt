@@ -27,6 +27,8 @@ bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
 bmds_add_test(test_trainer_steps SOURCES test_trainer_steps.cpp LIBS bmds::trainer)
 bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::trainer)
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+bmds_add_test(test_train_repair SOURCES test_train_repair.cpp LIBS bmds::trainer)
+target_include_directories(test_train_repair PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::model)

@@ -2,7 +2,8 @@
 // condition satisfied and e_bar <= e_max, and trajectories from the demo starts and from a
 // 16 x 16 grid over the demos' box enlarged by 50% converge (integrated here, independently of
 // the trainer's own check). Multi_Models shapes are refused with their pattern groups, and each
-// group trains. Skips, saying so, where the dataset is absent.
+// group trains. GShape with demos 1-4, whose initial model fails (c), trains after the repair
+// of the initial model and is refused without it. Skips, saying so, where the dataset is absent.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
@@ -27,7 +28,7 @@ bool load_shape(const std::string& shape, Demonstrations& demos) {
   return true;
 }
 
-void check_trains_and_converges(const Demonstrations& demos) {
+TrainingReport check_trains_and_converges(const Demonstrations& demos) {
   const TrainingResult result = train(demos, TrainParameters{});
   const nlohmann::json& r = result.model.report;
   INFO("report: K = " << r["K"] << ", e_bar = " << r["e_bar"] << ", validation "
@@ -55,6 +56,7 @@ void check_trains_and_converges(const Demonstrations& demos) {
       bmds::test::rollouts(result.model, starts, 0.01 * (hi - lo).norm(), 0.005, 120.0);
   INFO(roll.failed.size() << " of " << roll.starts << " starts do not converge");
   CHECK(roll.converged == roll.starts);
+  return result.report;
 }
 
 }  // namespace
@@ -97,4 +99,19 @@ TEST_CASE("LASA Multi_Models: refused with their pattern groups, and each group 
   Demonstrations demos;
   if (!load_shape("Multi_Models_2", demos)) return;
   check_trains_and_converges(Demonstrations(demos.begin(), demos.begin() + 4));  // group {1,2,3,4}
+}
+
+TEST_CASE(
+    "LASA GShape demos 1-4: refused without the repair of the initial model and trained with it",
+    "[lasa]") {
+  Demonstrations demos;
+  if (!load_shape("GShape", demos)) return;
+  const Demonstrations first4(demos.begin(), demos.begin() + 4);  // the train/test protocol
+  TrainParameters paper;
+  paper.repair = false;
+  CHECK_THROWS_WITH(train(first4, paper), Catch::Contains("plane points fail (c)"));
+  const TrainingReport report = check_trains_and_converges(first4);
+  CHECK(report.repair.rounds > 0);
+  CHECK(report.repair.c.failed > 0);
+  CHECK(report.initial_checks.c.failed == 0);
 }

@@ -18,6 +18,7 @@ add_library(bmds_trainer STATIC
   src/mixture_builder.cpp
   src/patterns.cpp
   src/preprocess.cpp
+  src/repair.cpp
   src/restart.cpp
   src/stability.cpp
   src/train.cpp

@@ -24,6 +24,7 @@ struct TrainOptions {
   double b_core = 0.0;
   bool retry_changed = false;
   bool never_retry = false;
+  bool no_repair = false;
   std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all
   bool quiet = false;
 };
@@ -148,10 +149,14 @@ void add_train_command(CLI::App& app, Commands& commands) {
                   "Demos whose velocity directions agree less than this (mean cosine) are "
                   "different patterns: refused")
       ->capture_default_str();
+  cmd->add_flag("--no-repair", opt->no_repair,
+                "Refuse an initial model that fails a stability condition, as in the paper "
+                "(default: raise the regularization of the Gaussians involved, step by step)");
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress lines on stderr");
   cmd->callback([opt, &commands] {
     commands.run = [opt]() -> int {
       if (opt->dt > 0.0) opt->load.dt = opt->dt;
+      opt->params.repair = !opt->no_repair;
       if (opt->e_max > 0.0) opt->params.e_max = opt->e_max;
       if (opt->b_core > 0.0) opt->params.b_core = opt->b_core;
       if (opt->retry_changed || opt->never_retry) opt->params.context_keys = opt->retry_changed;

@@ -102,6 +102,7 @@ ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::Vector
       result.slowest_s = std::max(result.slowest_s, static_cast<double>(step) * settings.dt_s);
     } else {
       result.failed.push_back(start);
+      result.failed_ends.push_back(x);
     }
   }
   return result;

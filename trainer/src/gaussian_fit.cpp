@@ -50,7 +50,7 @@ double spectral_radius(const Eigen::MatrixXd& a) {
   return es.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
+model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last, double rho_x_scale) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
   pool(ctx.data, first, last, x, v);
@@ -63,7 +63,7 @@ model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
   g.mu = joint.rowwise().mean();
   const Eigen::MatrixXd centred = joint.colwise() - g.mu;
   g.sigma = centred * centred.transpose() / static_cast<double>(n);  // Eq. 13 (maximum likelihood)
-  const double rx = rho_x_for(ctx, n) * ctx.diag;
+  const double rx = rho_x_scale * rho_x_for(ctx, n) * ctx.diag;
   const double rv = ctx.params.rho_v * ctx.v_max;
   g.sigma.topLeftCorner(d, d).diagonal().array() += rx * rx;
   g.sigma.bottomRightCorner(d, d).diagonal().array() += rv * rv;
@@ -77,7 +77,7 @@ model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last) {
 }
 
 model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int last,
-                                          double* radius_out) {
+                                          double* radius_out, double rho_x_scale) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
   pool(ctx.data, first, last, x, v);
@@ -120,7 +120,7 @@ model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int 
 
   // Sxx: second moment about the target (mu_x = 0), regularized.
   Eigen::MatrixXd sxx = x * x.transpose() / static_cast<double>(n);
-  const double rx = rho_x_for(ctx, n) * ctx.diag;
+  const double rx = rho_x_scale * rho_x_for(ctx, n) * ctx.diag;
   sxx.diagonal().array() += rx * rx;
   // Svv = A Sxx A^T + residual covariance + regularization keeps Sigma SPD (its Schur
   // complement is the residual covariance).

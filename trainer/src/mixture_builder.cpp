@@ -43,9 +43,33 @@ Accuracy MixtureBuilder::error(const Mixture& model) {
   return accuracy(model, aligned_, training_, params_);
 }
 
+void MixtureBuilder::raise_regularization(const std::vector<SampleRange>& ranges, double factor) {
+  for (const SampleRange& r : ranges) {
+    auto it = raised_.emplace(r.first, std::make_pair(r.second, 1.0)).first;
+    it->second.second *= factor;
+    training_.forget(r.first + 1, r.second + 1);
+  }
+}
+
+double MixtureBuilder::rho_x_scale(const SampleRange& range) const {
+  double scale = 1.0;
+  for (auto it = raised_.lower_bound(range.first);
+       it != raised_.end() && it->second.first <= range.second; ++it) {
+    scale = std::max(scale, it->second.second);
+  }
+  return scale;
+}
+
+std::vector<std::pair<SampleRange, double>> MixtureBuilder::raised() const {
+  std::vector<std::pair<SampleRange, double>> out;
+  for (const auto& [first, rest] : raised_) out.push_back({{first, rest.first}, rest.second});
+  return out;
+}
+
 model::GaussianRecord MixtureBuilder::fit(const SampleRange& range, bool target) {
-  if (!target) return fit_gaussian(fit_, range.first, range.second);
-  return fit_target_gaussian(fit_, range.first, range.second, &a1_radius_);
+  const double scale = rho_x_scale(range);
+  if (!target) return fit_gaussian(fit_, range.first, range.second, scale);
+  return fit_target_gaussian(fit_, range.first, range.second, &a1_radius_, scale);
 }
 
 Mixture MixtureBuilder::finish(std::vector<model::GaussianRecord> gs) {

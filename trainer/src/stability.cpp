@@ -245,6 +245,10 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
       const long failed_before = result.c.failed;
       tally(result.c, g.v.dot(f), f.norm());
       tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
+      if (result.c.failed > failed_before &&
+          (result.c_failed_planes.empty() || result.c_failed_planes.back() != k)) {
+        result.c_failed_planes.push_back(k);
+      }
       if (result.c.failed > failed_before && result.first_failure.empty()) {
         std::ostringstream os;
         os << "(c): on Phi^" << k + 1 << " at xi = (" << x.transpose() << "), v.f = " << g.v.dot(f);

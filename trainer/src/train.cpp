@@ -51,13 +51,12 @@ void refuse_several_patterns(const AlignedDemos& aligned, const TrainParameters&
 
 // The check set, drawn once from the initial model (the initial model must pass it), and the
 // acceptance set, fresh samples drawn once with a new seed.
-TrainingChecks make_checks(InitialModel& initial, const PreprocessedDemos& pre,
-                           const AlignedDemos& aligned, const TrainParameters& params,
+TrainingChecks make_checks(MixtureBuilder& builder, InitialModel& initial,
+                           const PreprocessedDemos& pre, const AlignedDemos& aligned,
+                           const TrainParameters& params, RepairReport& repair,
                            std::vector<std::string>& warnings, const ProgressFn& progress) {
-  StabilityChecker check(
-      make_check_set(initial.model, pre, aligned, params, params.seed, params.check_points), params,
-      pre.diag, pre.v_max);
-  check_initial_model(initial, check, pre, params, warnings, progress);
+  StabilityChecker check =
+      checked_initial_model(builder, pre, aligned, params, initial, repair, warnings, progress);
   TrainingChecks checks{
       std::move(check), initial.mesh,
       StabilityChecker(make_check_set(initial.model, pre, aligned, params, params.seed + 1000003,
@@ -196,7 +195,8 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
 
   MixtureBuilder builder(pre, aligned, params);
   InitialModel initial = build_initial_model(builder, params, progress);
-  TrainingChecks checks = make_checks(initial, pre, aligned, params, out.warnings, progress);
+  TrainingChecks checks =
+      make_checks(builder, initial, pre, aligned, params, report.repair, out.warnings, progress);
   Restart restarts(builder, checks, initial, pre, params, progress);
   const std::vector<RestartOutcome> outcomes =
       run_restarts(restarts, params.restarts, out.warnings);

@@ -57,6 +57,20 @@ json convergence_json(const ConvergenceReport& c) {
           {"dt_s", c.dt_s},     {"radius", c.radius},       {"domain_switches", c.domain_switches}};
 }
 
+json repair_json(const RepairReport& r) {
+  json gaussians = json::array();
+  for (const RepairedGaussian& g : r.gaussians) {
+    gaussians.push_back(
+        {{"samples", {g.first_sample, g.last_sample}}, {"rho_x_scale", g.rho_x_scale}});
+  }
+  return {{"rounds", r.rounds},
+          {"initial_failure", r.failure},
+          {"initial_b", count_json(r.b)},
+          {"initial_c", count_json(r.c)},
+          {"initial_d1_failed", r.d1_failed},
+          {"gaussians", gaussians}};
+}
+
 json parameters_json(const TrainingReport& r) {
   const TrainParameters& p = r.parameters;
   return {{"T", p.num_samples},
@@ -86,7 +100,10 @@ json parameters_json(const TrainingReport& r) {
           {"validation_points", p.validation_points},
           {"converge_radius", p.converge_radius},
           {"b_core", p.b_core.value_or(p.alpha)},
-          {"retry_changed", p.context_keys.value_or(false)}};
+          {"retry_changed", p.context_keys.value_or(false)},
+          {"repair", p.repair},
+          {"repair_rounds", p.repair_rounds},
+          {"repair_factor", p.repair_factor}};
 }
 
 json report_json(const TrainingReport& r) {
@@ -100,6 +117,7 @@ json report_json(const TrainingReport& r) {
           {"e_bar_literal", r.e_bar_literal},
           {"e_bar_initial", r.e_bar_initial},
           {"e_bar_literal_initial", r.e_bar_literal_initial},
+          {"repair", repair_json(r.repair)},
           {"e_max", r.e_max},
           {"merge_attempts", r.merges.attempts},
           {"merges_accepted", r.merges.accepted},

@@ -17,7 +17,8 @@ struct ConvergenceResult {
   int converged = 0;
   double slowest_s = 0.0;    ///< longest time to reach the ball among converged starts
   long domain_switches = 0;  ///< in/out of D switches along all trajectories (chattering)
-  std::vector<Eigen::VectorXd> failed;  ///< starts that did not converge (target-centred)
+  std::vector<Eigen::VectorXd> failed;       ///< starts that did not converge (target-centred)
+  std::vector<Eigen::VectorXd> failed_ends;  ///< where their trajectories were at the end
   bool all() const { return converged == starts; }
 };
 

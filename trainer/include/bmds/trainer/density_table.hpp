@@ -18,6 +18,9 @@ class DensityTable {
  public:
   explicit DensityTable(Eigen::MatrixXd points) : points_(std::move(points)) {}
 
+  /// Drops the cached column of the Gaussian fitted on these samples (its fit changed).
+  void forget(int first_sample, int last_sample) { cache_.erase({first_sample, last_sample}); }
+
   const Eigen::MatrixXd& points() const { return points_; }  ///< d x P, target-centred
   Eigen::Index size() const { return points_.cols(); }
 

@@ -17,14 +17,17 @@ struct FitContext {
 
 /// Eq. 13 over aligned indices [first, last] of every demo, regularized
 /// (Sxx += (rho_x L)^2 I, Svv += (rho_v v_max)^2 I), with A, B, v of Eq. 7 / Eq. 14.
-model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last);
+/// `rho_x_scale` multiplies rho_x (the repair of an initial model raises it).
+model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last,
+                                   double rho_x_scale = 1.0);
 
 /// G^1 over [first, last] (docs/interpretation.md, "The target Gaussian"): mu_x = 0, Sxx the
 /// regularized second moment about the target, A^1 a ridge fit with the symmetric part's
 /// eigenvalues clipped to <= -a1_clip max|eig|, Svx = A^1 Sxx. Its bias is set afterwards by
 /// set_target_bias(). `spectral_radius` receives max|eig(A^1)| after clipping.
 model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int last,
-                                          double* spectral_radius = nullptr);
+                                          double* spectral_radius = nullptr,
+                                          double rho_x_scale = 1.0);
 
 /// B^1 = mu_v^1 = -(N(0; mu_x^2, Sxx^2) / N(0; 0, Sxx^1)) B^2, so that the blend of the pair
 /// (G^1, G^2) vanishes exactly at the target (condition (a)). With K = 1, B^1 = 0.

@@ -1,5 +1,6 @@
 // The initial model of Algorithm 1 (Eq. 13, one Gaussian per aligned index) and the gates it
-// must pass before merging starts: the accuracy bound and Theorem 1's sampled checks.
+// must pass before merging starts: the accuracy bound and Theorem 1's sampled checks, with the
+// repair of a model that fails them (EXTENSION, docs/interpretation.md).
 #pragma once
 
 #include <string>
@@ -9,6 +10,7 @@
 #include "bmds/trainer/mixture_builder.hpp"
 #include "bmds/trainer/stability.hpp"
 #include "bmds/trainer/train.hpp"
+#include "bmds/trainer/training_report.hpp"
 
 namespace bmds::trainer {
 
@@ -27,11 +29,17 @@ struct InitialModel {
 InitialModel build_initial_model(MixtureBuilder& builder, const TrainParameters& params,
                                  const ProgressFn& progress);
 
-/// Checks (a), (b), (c), (e) on `checker`'s set, (d2) on the edge of D and (d1) from points of
-/// D. Throws TrainingError naming the condition when one fails ((b): at more than 1% of the
-/// check points); adds a warning for the (b) exceptions it tolerates.
-void check_initial_model(InitialModel& initial, StabilityChecker& checker,
-                         const PreprocessedDemos& demos, const TrainParameters& params,
-                         std::vector<std::string>& warnings, const ProgressFn& progress);
+/// The initial model, checked: (a), (b), (c), (e) on a check set drawn from it, (d2) on the edge
+/// of D, (d1) from points of D. When a check fails ((b): at more than 1% of the check points),
+/// the Sxx regularization of the Gaussians involved is raised by repair_factor and the model
+/// rebuilt, up to repair_rounds times (none with params.repair off). Returns the checker of the
+/// check set the model passed; `repair` records what was done. Throws TrainingError naming the
+/// condition, and what was tried, when the model still fails. Adds a warning for the (b)
+/// exceptions it tolerates and for the repair.
+StabilityChecker checked_initial_model(MixtureBuilder& builder, const PreprocessedDemos& demos,
+                                       const AlignedDemos& aligned, const TrainParameters& params,
+                                       InitialModel& initial, RepairReport& repair,
+                                       std::vector<std::string>& warnings,
+                                       const ProgressFn& progress);
 
 }  // namespace bmds::trainer

@@ -2,6 +2,7 @@
 // Gaussian per aligned index) and the model after merging one adjacent pair, with their error.
 #pragma once
 
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -37,6 +38,16 @@ class MixtureBuilder {
   /// max|eig(A^1)| of the last G^1 fitted.
   double a1_radius() const { return a1_radius_; }
 
+  /// Multiplies the Sxx regularization of the Gaussians fitted on `ranges` by `factor`. A
+  /// Gaussian fitted on a range that contains some of them takes the largest of their scales.
+  void raise_regularization(const std::vector<SampleRange>& ranges, double factor);
+
+  /// The rho_x scale of a Gaussian fitted on `range` (1 unless raised).
+  double rho_x_scale(const SampleRange& range) const;
+
+  /// The ranges passed to raise_regularization, with their scales, in sample order.
+  std::vector<std::pair<SampleRange, double>> raised() const;
+
  private:
   model::GaussianRecord fit(const SampleRange& range, bool target);
   Mixture finish(std::vector<model::GaussianRecord> gaussians);
@@ -46,6 +57,7 @@ class MixtureBuilder {
   FitContext fit_;
   DensityTable training_;
   double a1_radius_ = 0.0;
+  std::map<int, std::pair<int, double>> raised_;  ///< range first -> (range last, scale)
 };
 
 }  // namespace bmds::trainer

@@ -42,6 +42,10 @@ struct TrainParameters {
   int convergence_grid = 16;      ///< per side, over the demo box x 1.5 (2-D)
   int convergence_random = 200;   ///< random starts in the enlarged box (d > 2)
   int d1_starts = 200;            ///< (d1): trajectories from sampled points of D
+  // Repair of an initial model that fails a condition (EXTENSION, docs/interpretation.md).
+  bool repair = true;          ///< off: such a model is refused, as in the paper
+  int repair_rounds = 8;       ///< rounds of raising the regularization of the Gaussians involved
+  double repair_factor = 1.5;  ///< per round, on their rho_x
   // Merging (Algorithm 1).
   std::uint64_t seed = 1;
   int restarts = 3;

@@ -28,6 +28,8 @@ struct StabilityResult {
   bool e_holds = false;         ///< (e) sym(A^1) negative definite
   double a1_max_sym_eig = 0.0;  ///< largest eigenvalue of sym(A^1)
   std::string first_failure;    ///< the first violation found, for messages
+  /// The planes where (c) failed, by their Gaussian (0-based).
+  std::vector<int> c_failed_planes;
 
   /// Everything but (d) holds, allowing `b_budget` (b) failures (those of the initial model).
   bool core_passed(long b_budget = 0) const {

@@ -72,6 +72,22 @@ struct CheckSetReport {
   std::uint64_t seed = 0;
 };
 
+/// A Gaussian of the initial model whose Sxx regularization the repair raised.
+struct RepairedGaussian {
+  int first_sample = 0;  ///< its aligned sample range (1 = target end)
+  int last_sample = 0;
+  double rho_x_scale = 1.0;  ///< the factor on rho_x (or rho_x_few)
+};
+
+/// The repair of the initial model (EXTENSION, docs/interpretation.md).
+struct RepairReport {
+  int rounds = 0;       ///< 0: the initial model passed as built
+  std::string failure;  ///< what the initial model as built failed (empty: nothing)
+  ConditionCount b, c;  ///< its (b) and (c) counts on its check set
+  int d1_failed = 0;    ///< its (d1) trajectories that did not converge
+  std::vector<RepairedGaussian> gaussians;
+};
+
 struct TrainingReport {
   // The "parameters" object.
   TrainParameters parameters;  ///< as used: b_core and context_keys resolved
@@ -84,6 +100,7 @@ struct TrainingReport {
   double e_bar_literal = 0.0;
   double e_bar_initial = 0.0;
   double e_bar_literal_initial = 0.0;
+  RepairReport repair;
   MergeCounts merges;  ///< of the restart that won
   std::vector<RestartReport> restarts;
   double a1_spectral_radius_initial = 0.0;
