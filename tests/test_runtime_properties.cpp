@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bmds/model/condition_b.hpp"
 #include "bmds/runtime/stepper.hpp"
 #include "chain_d2_k8_double.hpp"
 #include "chain_d2_k8_float.hpp"
@@ -15,29 +16,6 @@
 #include "example_trained_float.hpp"
 #include "support/dense_oracle.hpp"
 #include "support/state_samples.hpp"
-
-namespace {
-
-template <typename View>
-typename View::Scalar lyapunov_rate(const View& m, int k, const typename View::Scalar* x,
-                                    const typename View::Scalar* f) {
-  // (x - mu^k)^T (Sxx^k)^-1 f = (W (x - mu)) . (W f)
-  using S = typename View::Scalar;
-  const int d = View::Dim;
-  const S* w = m.inv_chol + k * d * d;
-  S sum = 0;
-  for (int i = 0; i < d; ++i) {
-    S a = 0, b = 0;
-    for (int j = 0; j <= i; ++j) {
-      a += w[i * d + j] * (x[j] - m.mu_x[k * d + j]);
-      b += w[i * d + j] * f[j];
-    }
-    sum += a * b;
-  }
-  return sum;
-}
-
-}  // namespace
 
 TEMPLATE_TEST_CASE("f(target) = 0 exactly, in Omega^1 and D", "", double, float) {
   auto check = [](const auto& m) {
@@ -102,7 +80,6 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
     using View = std::decay_t<decltype(m)>;
     using S = typename View::Scalar;
     constexpr int d = View::Dim;
-    constexpr int num_k = View::MaxK;
     INFO(file << ", seed " << seed);
     const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
     double extent = 0;  // the model's size: max |mu_x^k|
@@ -130,16 +107,9 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
         continue;
       }
       const int r = e.region - 1;
-      S value = 0, scale = 0;
+      S scale = 0;
       for (int i = 0; i < d; ++i) scale += std::abs(x[i]) * std::abs(e.velocity[i]);
-      if (r == 0) {
-        for (int i = 0; i < d; ++i) value -= x[i] * e.velocity[i];
-      } else if (r == num_k - 1) {
-        for (int i = 0; i < d; ++i) value += m.normal[r * d + i] * e.velocity[i];
-      } else {
-        value = lyapunov_rate(m, r + 1, x, e.velocity.data()) -
-                lyapunov_rate(m, r, x, e.velocity.data());
-      }
+      const S value = bmds::model::condition_b(m, r, x, e.velocity.data()).value;
       ++judged;
       INFO("region " << e.region << " at " << xd.transpose() << ": " << value);
       if (std::is_same_v<S, double> || r != 0) {

@@ -6,7 +6,9 @@
 #include <random>
 #include <sstream>
 
+#include "bmds/model/condition_b.hpp"
 #include "bmds/model/input_error.hpp"
+#include "bmds/model/mixture_density.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
 
@@ -62,10 +64,9 @@ struct Sampler {
       }
     }
     if (best - second <= kBand * (1.0 + std::abs(best))) return true;  // tie for nearest
-    double sum = 0;
-    for (int k = 0; k < num_k; ++k) sum += std::exp(log_n[k] - best);
-    const double log_p_k = best + std::log(sum);
-    if (std::abs(log_p_k - view.log_delta_k) <= kBand * (1.0 + std::abs(log_p_k))) return true;
+    const double log_p = log_mixture_density(log_n, num_k);
+    const double log_delta = view.log_delta_k - std::log(static_cast<double>(num_k));
+    if (std::abs(log_p - log_delta) <= kBand * (1.0 + std::abs(log_p))) return true;
     if (nearest > 0 && e.in_domain) {
       const int d = view.dim;
       double along = 0, scale = 0;
@@ -76,22 +77,6 @@ struct Sampler {
       if (std::abs(along) <= kBand * scale) return true;
     }
     return false;
-  }
-
-  // (x - mu)^T Sxx^-1 f, through the inverse Cholesky factor: (W (x - mu)) . (W f).
-  double lyapunov_rate(int k, const double* x, const double* f) const {
-    const int d = view.dim;
-    const double* w = view.inv_chol + k * d * d;
-    double sum = 0;
-    for (int i = 0; i < d; ++i) {
-      double a = 0, b = 0;
-      for (int j = 0; j <= i; ++j) {
-        a += w[i * d + j] * (x[j] - view.mu_x[k * d + j]);
-        b += w[i * d + j] * f[j];
-      }
-      sum += a * b;
-    }
-    return sum;
   }
 
   void fail(char condition, const double* x, int region, double value) {
@@ -105,37 +90,20 @@ struct Sampler {
     first_failure = out.str();
   }
 
-  // (b): in Omega^1 xi^T f < 0; in Omega^k (1 < k < K) the rate toward G^(k+1) exceeds the
-  // rate toward G^k; in Omega^K v^K . f > 0 (the trainer's reading, docs/interpretation.md).
+  // (b) as the trainer reads it (condition_b.hpp), on a sampled point of D.
   void check_b(const double* x) {
-    const int d = view.dim, num_k = view.num_gaussians;
+    const int d = view.dim;
     const auto e = evaluate_centred(view, x);
     if (e.status != Status::kOk || !e.in_domain) return;
     if (on_boundary(x, e)) {
       ++report.boundary_band_skipped;
       return;
     }
-    const double* f = e.velocity.data();
-    double f_norm = 0, x_norm = 0;
-    for (int i = 0; i < d; ++i) {
-      f_norm += f[i] * f[i];
-      x_norm += x[i] * x[i];
-    }
-    f_norm = std::sqrt(f_norm);
-    x_norm = std::sqrt(x_norm);
-    if (x_norm == 0.0) return;  // (a), checked exactly elsewhere
+    double x_squared = 0;
+    for (int i = 0; i < d; ++i) x_squared += x[i] * x[i];
+    if (x_squared == 0.0) return;  // (a), checked exactly elsewhere
     ++report.condition_b_points;
-    const int k = e.region - 1;
-    double value;
-    if (k == 0) {
-      value = 0;
-      for (int i = 0; i < d; ++i) value -= x[i] * f[i];
-    } else if (k == num_k - 1) {
-      value = 0;
-      for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * f[i];
-    } else {
-      value = lyapunov_rate(k + 1, x, f) - lyapunov_rate(k, x, f);
-    }
+    const double value = condition_b(view, e.region - 1, x, e.velocity.data()).value;
     if (!(value > 0)) fail('b', x, e.region, value);
   }
 

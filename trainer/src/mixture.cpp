@@ -4,15 +4,9 @@
 #include <cmath>
 #include <limits>
 
-namespace bmds::trainer {
+#include "bmds/model/mixture_density.hpp"
 
-double log_mixture_density(const double* log_n, int num_k) {
-  const double top = *std::max_element(log_n, log_n + num_k);
-  if (!(top > -std::numeric_limits<double>::infinity())) return top;
-  double sum = 0.0;
-  for (int k = 0; k < num_k; ++k) sum += std::exp(log_n[k] - top);
-  return top + std::log(sum) - std::log(static_cast<double>(num_k));
-}
+namespace bmds::trainer {
 
 Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
                  DensityTable& training) {
@@ -27,7 +21,7 @@ Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
   double min_log_p = std::numeric_limits<double>::infinity();
   for (Eigen::Index p = 0; p < training.size(); ++p) {
     gather(columns, p, log_n.data());
-    min_log_p = std::min(min_log_p, log_mixture_density(log_n.data(), num_k));
+    min_log_p = std::min(min_log_p, model::log_mixture_density(log_n.data(), num_k));
   }
   // In log space: delta itself may be tiny in high dimensions.
   const double log_delta = std::log(alpha) + min_log_p;

@@ -7,6 +7,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "bmds/model/condition_b.hpp"
+#include "bmds/model/mixture_density.hpp"
 #include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/random.hpp"
 
@@ -41,37 +43,20 @@ void apply_inv_chol(const model::PackedView& view, int k, const double* v, doubl
   }
 }
 
-// (x - mu_x^k)^T (Sxx^k)^-1 f = (W^k (x - mu)) . (W^k f); *scale gets |W(x - mu)| |W f|.
-double mahalanobis_rate(const model::PackedView& view, int k, const double* x, const double* f,
-                        double* scale) {
-  const int d = view.dim;
-  double diff[kMaxDim], y[kMaxDim], z[kMaxDim];
-  for (int i = 0; i < d; ++i) diff[i] = x[i] - view.mu_x[k * d + i];
-  apply_inv_chol(view, k, diff, y);
-  apply_inv_chol(view, k, f, z);
-  double dot = 0.0, yy = 0.0, zz = 0.0;
-  for (int i = 0; i < d; ++i) {
-    dot += y[i] * z[i];
-    yy += y[i] * y[i];
-    zz += z[i] * z[i];
-  }
-  *scale = std::sqrt(yy * zz);
-  return dot;
-}
-
-// log N_k for every k at x, and the gradient of log p: sum_k h_k (-(Sxx^k)^-1 (x - mu_x^k)).
+// log N_k for every k at x, log p, and the gradient of log p:
+// sum_k h_k (-(Sxx^k)^-1 (x - mu_x^k)) / sum_k h_k with h_k = N_k / N_max (`weights`).
 double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* log_n,
-                          Vec& gradient) {
+                          double* weights, Vec& gradient) {
   const int d = view.dim;
   const int num_k = view.num_gaussians;
   for (int k = 0; k < num_k; ++k) log_n[k] = log_density(view, k, x.data());
-  const double top = *std::max_element(log_n, log_n + num_k);
+  const double log_p = model::log_mixture_density(log_n, num_k, weights);
   double sum = 0.0;
   gradient.setZero(d);
   double diff[kMaxDim], y[kMaxDim];
   for (int k = 0; k < num_k; ++k) {
-    if (log_n[k] - top < -40.0) continue;  // weight < 4e-18 of the nearest: no visible change
-    const double h = std::exp(log_n[k] - top);
+    const double h = weights[k];
+    if (h == 0.0) continue;  // negligible: left out of p as well
     sum += h;
     for (int i = 0; i < d; ++i) diff[i] = x[i] - view.mu_x[k * d + i];
     apply_inv_chol(view, k, diff, y);
@@ -83,7 +68,7 @@ double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* l
     }
   }
   gradient /= sum;
-  return top + std::log(sum) - std::log(static_cast<double>(num_k));
+  return log_p;
 }
 
 }  // namespace
@@ -184,20 +169,10 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
     const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
     const Vec& f = ev.velocity;
     const int region = ev.region - 1;
+    if (region == 0 && x.norm() <= tiny) continue;
     const long failed_before = result.b.failed;
-    double relative = 0.0;
-    if (region == 0) {
-      if (x.norm() <= tiny) continue;
-      relative = tally(result.b, -x.dot(f), x.norm() * f.norm());  // Omega^1: xi^T f < 0
-    } else if (region == num_k - 1) {
-      const Eigen::Map<const Eigen::VectorXd> v_k(model.packed.normal.data() + region * d, d);
-      relative = tally(result.b, v_k.dot(f), f.norm());  // Omega^K: v^K . f > 0
-    } else {
-      double s_next = 0.0, s_here = 0.0;
-      const double next = mahalanobis_rate(view, region + 1, x.data(), f.data(), &s_next);
-      const double here = mahalanobis_rate(view, region, x.data(), f.data(), &s_here);
-      relative = tally(result.b, next - here, s_next + s_here);
-    }
+    const auto b = model::condition_b(view, region, x.data(), f.data());
+    const double relative = tally(result.b, b.value, b.scale);
     if (result.b.failed > failed_before) {
       if (out) out->failed[at] = 1;
       result.b_worst = std::min(result.b_worst, relative);
@@ -287,7 +262,7 @@ EdgeVerdicts StabilityChecker::edge_seeds(const Mixture& model, int count) {
   gap.reserve(static_cast<size_t>(table_.size()));
   for (Eigen::Index p = 0; p < table_.size(); ++p) {
     gather(columns, p, log_n.data());
-    gap.emplace_back(std::abs(log_mixture_density(log_n.data(), num_k) - log_delta), p);
+    gap.emplace_back(std::abs(model::log_mixture_density(log_n.data(), num_k) - log_delta), p);
   }
   const size_t n = std::min(gap.size(), static_cast<size_t>(count));
   std::partial_sort(gap.begin(), gap.begin() + static_cast<std::ptrdiff_t>(n), gap.end());
@@ -304,7 +279,7 @@ void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int 
   const int d = view.dim;
   const int num_k = model.size();
   const double log_delta = std::log(model.delta);
-  std::vector<double> log_n(static_cast<size_t>(num_k));
+  std::vector<double> log_n(static_cast<size_t>(num_k)), weights(log_n.size());
   Vec gradient(d);
   result.edge_points = 0;
   result.d2 = ConditionCount{};
@@ -312,7 +287,8 @@ void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int 
     Vec x = edge.points.col(p);
     bool converged = false;
     for (int it = 0; it <= newton_iterations; ++it) {
-      const double g = log_p_and_gradient(view, x, log_n.data(), gradient) - log_delta;
+      const double g =
+          log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient) - log_delta;
       if (std::abs(g) < 1e-7) {  // p within 1e-7 (relative) of delta
         converged = true;
         break;

@@ -22,7 +22,4 @@ struct Mixture {
 Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
                  DensityTable& training);
 
-/// log p(x) of Eq. 4 (equal weights) from the log densities of every Gaussian.
-double log_mixture_density(const double* log_n, int num_k);
-
 }  // namespace bmds::trainer

@@ -1,0 +1,89 @@
+// Condition (b) of Theorem 1 at one point, as the trainer reads it (docs/interpretation.md):
+// the one formula behind the trainer's checks, the model validator and the runtime's tests.
+#pragma once
+
+#include <cmath>
+
+#include "bmds/runtime/model_view.hpp"
+
+namespace bmds::model {
+
+/// The value of condition (b), which must be > 0, and its magnitude scale (for tolerances).
+template <typename Scalar>
+struct ConditionB {
+  Scalar value = 0;
+  Scalar scale = 0;
+};
+
+namespace detail {
+
+/// (x - mu_x^k)^T (Sxx^k)^-1 f through the inverse Cholesky factor W^k: (W (x - mu)) . (W f);
+/// *scale gets |W (x - mu)| |W f|.
+template <typename View>
+typename View::Scalar mahalanobis_rate(const View& view, int k, const typename View::Scalar* x,
+                                       const typename View::Scalar* f,
+                                       typename View::Scalar* scale) {
+  using Scalar = typename View::Scalar;
+  const int d = View::Dim == Eigen::Dynamic ? view.dim : View::Dim;
+  const Scalar* w = view.inv_chol + k * d * d;
+  const Scalar* mu = view.mu_x + k * d;
+  Scalar dot = 0, yy = 0, zz = 0;
+  for (int i = 0; i < d; ++i) {
+    Scalar y = 0, z = 0;
+    for (int j = 0; j <= i; ++j) {
+      y += w[i * d + j] * (x[j] - mu[j]);
+      z += w[i * d + j] * f[j];
+    }
+    dot += y * z;
+    yy += y * y;
+    zz += z * z;
+  }
+  *scale = std::sqrt(yy * zz);
+  return dot;
+}
+
+}  // namespace detail
+
+/// Condition (b) at a target-centred x of subregion `region` (0-based: Omega^(region+1)),
+/// where the dynamics give f:
+///   Omega^1:  -x . f                      (the flow approaches the target), scale |x| |f|;
+///   Omega^K:  v^K . f                     (the flow runs along the motion), scale |f|;
+///   between:  rate_(k+1) - rate_k, rate_j = (x - mu_x^j)^T (Sxx^j)^-1 f (the flow approaches
+///             G^(k+1)'s centre faster than G^k's), scale the sum of both rates' scales.
+/// Sums run in index order, so every caller gets the same bits for the same input.
+template <typename View>
+ConditionB<typename View::Scalar> condition_b(const View& view, int region,
+                                              const typename View::Scalar* x,
+                                              const typename View::Scalar* f) {
+  using Scalar = typename View::Scalar;
+  const int d = View::Dim == Eigen::Dynamic ? view.dim : View::Dim;
+  ConditionB<Scalar> out;
+  if (region == 0) {
+    Scalar dot = 0, xx = 0, ff = 0;
+    for (int i = 0; i < d; ++i) {
+      dot += x[i] * f[i];
+      xx += x[i] * x[i];
+      ff += f[i] * f[i];
+    }
+    out.value = -dot;
+    out.scale = std::sqrt(xx) * std::sqrt(ff);
+  } else if (region == view.num_gaussians - 1) {
+    const Scalar* v = view.normal + region * d;
+    Scalar dot = 0, ff = 0;
+    for (int i = 0; i < d; ++i) {
+      dot += v[i] * f[i];
+      ff += f[i] * f[i];
+    }
+    out.value = dot;
+    out.scale = std::sqrt(ff);
+  } else {
+    Scalar scale_next = 0, scale_here = 0;
+    const Scalar next = detail::mahalanobis_rate(view, region + 1, x, f, &scale_next);
+    const Scalar here = detail::mahalanobis_rate(view, region, x, f, &scale_here);
+    out.value = next - here;
+    out.scale = scale_next + scale_here;
+  }
+  return out;
+}
+
+}  // namespace bmds::model
