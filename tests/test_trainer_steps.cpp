@@ -210,10 +210,15 @@ TEST_CASE("SHA-256 matches the FIPS 180-2 test vectors") {
   CHECK(chunked.hex_digest() == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
 }
 
-TEST_CASE("Random's streams are portable: mt19937_64's specified output and our transforms") {
+TEST_CASE("Random's streams are portable: the engines' reference outputs and our transforms") {
   std::mt19937_64 engine(5489u);
   engine.discard(9999);
   CHECK(engine() == 9981545732273789042ULL);  // required by the C++ standard
+  bmds::SplitMix64 splitmix(0);  // the reference implementation's first outputs from state 0
+  CHECK(splitmix() == 0xe220a8397b1dcdafULL);
+  CHECK(splitmix() == 0x6e789e6aa1b965f4ULL);
+  CHECK(splitmix() == 0x06c45d188009454fULL);
+  CHECK(Random::mix(0) == 0xe220a8397b1dcdafULL);  // the trainer seeds mt19937_64 with it
   Random a(7), b(7), c(8);
   const double ua = a.uniform();
   CHECK(ua == b.uniform());

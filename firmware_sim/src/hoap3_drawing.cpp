@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/hoap3_setup.hpp"
 #include "bmds/firmware_sim/joint_demos_csv.hpp"
+#include "bmds/runtime/random.hpp"
 
 namespace bmds::fw::hoap3 {
 
@@ -55,7 +55,7 @@ std::vector<Demo> generate_demos(const DrawingTask& task, int count, std::uint64
                                  double dt_s) {
   if (count < 1 || count > 50) throw std::invalid_argument("demo count must be 1..50");
   if (!(dt_s >= 0.001 && dt_s <= 0.1)) throw std::invalid_argument("dt must be 0.001..0.1 s");
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   const std::array<double, kJoints> goal = target_joints(task);
   const Eigen::Vector2d lo = task.area_min_m.array() + task.demo_margin_m + 0.005;
   const Eigen::Vector2d hi = task.area_max_m.array() - task.demo_margin_m - 0.005;

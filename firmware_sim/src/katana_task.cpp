@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/joint_demos_csv.hpp"
+#include "bmds/runtime/random.hpp"
 
 namespace bmds::fw::katana {
 
@@ -88,7 +88,7 @@ double clearance_m(const Task& task, const double* q) noexcept {
 std::vector<Demo> generate_demos(const Task& task, int count, std::uint64_t seed, double dt_s) {
   if (count < 1 || count > 50) throw std::invalid_argument("demo count must be 1..50");
   if (!(dt_s >= 0.001 && dt_s <= 0.1)) throw std::invalid_argument("dt must be 0.001..0.1 s");
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   const std::array<double, kJoints> goal = target_joints(task);
   std::vector<Demo> demos;
   int attempts = 0;

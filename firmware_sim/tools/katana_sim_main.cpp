@@ -18,6 +18,7 @@
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
+#include "bmds/runtime/random.hpp"
 #include "cli_args.hpp"
 #include "katana_plots.hpp"
 
@@ -237,7 +238,7 @@ int main(int argc, char** argv) {
   Joints end{};
   read_demo_starts(args, args.text("demos", ""), starts, end);
   const int demo_count = static_cast<int>(starts.size());
-  DeterministicRng rng(static_cast<std::uint64_t>(args.number("seed", 1)) + 1000);
+  bmds::Random<bmds::SplitMix64> rng(static_cast<std::uint64_t>(args.number("seed", 1)) + 1000);
   for (int i = 0; i < static_cast<int>(random_starts); ++i) {
     Joints q = starts[static_cast<std::size_t>(i % demo_count)];
     for (int j = 0; j < katana::kJoints; ++j) {

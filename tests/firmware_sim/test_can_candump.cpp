@@ -3,8 +3,8 @@
 #include <string>
 
 #include "bmds/firmware_sim/candump_log.hpp"
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/protocol.hpp"
+#include "bmds/runtime/random.hpp"
 
 using namespace bmds::fw;
 
@@ -38,7 +38,7 @@ TEST_CASE("candump lines have the can-utils format") {
 TEST_CASE("candump lines round-trip") {
   const std::uint64_t seed = 5;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   const int lens[] = {0, 1, 8, 12, 32, 64};
   for (int i = 0; i < 2000; ++i) {
     CanFrame frame;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/protocol.hpp"
+#include "bmds/runtime/random.hpp"
 
 using namespace bmds::fw;
 
@@ -101,7 +101,7 @@ TEST_CASE("the DBC file matches the encoder") {
 
   const std::uint64_t seed = 77;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   for (int trial = 0; trial < 100; ++trial) {
     CanFrame f;
     CommandMsg cmd;

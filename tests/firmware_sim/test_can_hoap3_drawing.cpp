@@ -9,10 +9,10 @@
 #include <memory>
 #include <vector>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/hoap3_drawing.hpp"
 #include "bmds/firmware_sim/hoap3_setup.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
+#include "bmds/runtime/random.hpp"
 #include "trained_model.hpp"
 
 using namespace bmds::fw;
@@ -119,7 +119,7 @@ TEST_CASE("Hoap-3 drawing: the trained model keeps the pen in the area and ends 
   // the paper (at least 5 mm inside the area).
   std::vector<Joints> starts;
   for (const auto& d : demos) starts.push_back(d.q_rad.front());
-  DeterministicRng rng(start_seed);
+  bmds::Random<bmds::SplitMix64> rng(start_seed);
   int drawn = 0;
   while (static_cast<int>(starts.size()) < kDemoCount + 20) {
     Joints q = starts[static_cast<std::size_t>(drawn++ % kDemoCount)];

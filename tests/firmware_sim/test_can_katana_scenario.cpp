@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/katana_task.hpp"
+#include "bmds/runtime/random.hpp"
 #include "katana_rig_fixture.hpp"
 #include "trained_model.hpp"
 
@@ -80,7 +80,7 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
   // Starts: every demo's first sample, then 20 within +-0.05 rad of them (bmds_katana_sim's rule).
   std::vector<Joints> starts;
   for (const auto& d : demos) starts.push_back(d.q_rad.front());
-  DeterministicRng rng(start_seed);
+  bmds::Random<bmds::SplitMix64> rng(start_seed);
   for (int i = 0; i < 20; ++i) {
     Joints q = starts[static_cast<std::size_t>(i % 5)];
     for (int j = 0; j < katana::kJoints; ++j) {

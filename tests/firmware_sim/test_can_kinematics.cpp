@@ -2,9 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include "bmds/firmware_sim/box_obstacle.hpp"
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/hoap3_arm.hpp"
 #include "bmds/firmware_sim/katana_arm.hpp"
+#include "bmds/runtime/random.hpp"
 
 using namespace bmds::fw;
 
@@ -23,7 +23,7 @@ TEST_CASE("Katana: straight up at zero") {
 TEST_CASE("Katana: inverse kinematics inverts forward kinematics") {
   const std::uint64_t seed = 11;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   int solved = 0;
   for (int i = 0; i < 2000; ++i) {
     const Eigen::Vector3d p(rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(0.0, 0.4));
@@ -47,7 +47,7 @@ TEST_CASE("Hoap-3: forward kinematics and DLS inverse kinematics") {
   REQUIRE(hoap3::forward(zero).pen.z() == Approx(-(hoap3::kUpperArmM + hoap3::kForearmM)));
   const std::uint64_t seed = 12;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   for (int i = 0; i < 100; ++i) {
     double q_true[4];
     for (int j = 0; j < 4; ++j)

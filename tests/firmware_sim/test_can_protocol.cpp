@@ -4,20 +4,20 @@
 #include <cstring>
 
 #include "bmds/firmware_sim/crc8.hpp"
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/protocol.hpp"
+#include "bmds/runtime/random.hpp"
 
 using namespace bmds::fw;
 
 namespace {
 
-std::int32_t random_i24(DeterministicRng& rng) {
+std::int32_t random_i24(bmds::Random<bmds::SplitMix64>& rng) {
   return static_cast<std::int32_t>(rng.next() % (2u * kInt24Max + 1u)) - kInt24Max;
 }
-std::int16_t random_i16(DeterministicRng& rng) {
+std::int16_t random_i16(bmds::Random<bmds::SplitMix64>& rng) {
   return static_cast<std::int16_t>(static_cast<std::int32_t>(rng.next() % 65535u) - 32767);
 }
-std::uint8_t random_u8(DeterministicRng& rng) {
+std::uint8_t random_u8(bmds::Random<bmds::SplitMix64>& rng) {
   return static_cast<std::uint8_t>(rng.next());
 }
 
@@ -78,7 +78,7 @@ TEST_CASE("CRC-8/AUTOSAR check value") {
 TEST_CASE("every message round-trips and every corruption is rejected") {
   const std::uint64_t seed = 4242;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   for (int trial = 0; trial < 200; ++trial) {
     CanFrame frame;
     SyncMsg sync{random_u8(rng)}, sync_out;
@@ -208,7 +208,7 @@ TEST_CASE("valid checksums over invalid field values are still rejected") {
 TEST_CASE("random garbage frames never decode") {
   const std::uint64_t seed = 99;
   INFO("seed " << seed);
-  DeterministicRng rng(seed);
+  bmds::Random<bmds::SplitMix64> rng(seed);
   int accepted = 0;
   for (int i = 0; i < 200000; ++i) {
     CanFrame frame;

@@ -5,32 +5,25 @@
 #include <random>
 #include <stdexcept>
 
+#include "bmds/runtime/random.hpp"
+
 namespace bmds::trainer {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDt_s = 0.005;  // uniform sample period
 
-// Randomness from raw std::mt19937_64 outputs only (its sequence is fixed by the standard,
-// the std:: distributions are not), with transforms that use + and * alone.
-class PortableRandom {
- public:
-  explicit PortableRandom(std::uint64_t seed) : engine_(seed) {}
+// The example's noise: the runtime's Random over std::mt19937_64 (seeded directly), and normal
+// deviates from + and * alone, so that the demonstrations have the same bits on every libm.
+using ExampleRandom = bmds::Random<std::mt19937_64>;
 
-  /// Uniform in [0, 1): the top 53 bits.
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-
-  /// Approximately standard normal (Irwin-Hall: the sum of 12 uniforms minus 6; bounded by
-  /// +-6, which is what small noise wants anyway).
-  double normal() {
-    double sum = 0.0;
-    for (int i = 0; i < 12; ++i) sum += uniform();
-    return sum - 6.0;
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+// Approximately standard normal (Irwin-Hall: the sum of 12 uniforms minus 6; bounded by +-6,
+// which is what small noise wants anyway).
+double bounded_normal(ExampleRandom& random) {
+  double sum = 0.0;
+  for (int i = 0; i < 12; ++i) sum += random.uniform();
+  return sum - 6.0;
+}
 
 // Minimum-jerk profile s^3 (10 - 15 s + 6 s^2) and its derivative 30 s^2 (1 - s)^2: the
 // bell-shaped speed of human reaching motions.
@@ -49,15 +42,15 @@ struct DemoParameters {
   double amp_x[3], amp_y[3], phase_x[3], phase_y[3];  // smooth noise, see below
 };
 
-DemoParameters draw_parameters(PortableRandom& random) {
+DemoParameters draw_parameters(ExampleRandom& random) {
   DemoParameters p{};
-  p.radius = 30.0 + 1.5 * random.normal();
-  p.start_angle = kPi + 0.06 * random.normal();
+  p.radius = 30.0 + 1.5 * bounded_normal(random);
+  p.start_angle = kPi + 0.06 * bounded_normal(random);
   p.cut = 0.94 + 0.02 * random.uniform();
   p.duration_s = 3.0 + 1.5 * random.uniform();
   for (int j = 0; j < 3; ++j) {
-    p.amp_x[j] = 0.4 / (j + 1) * random.normal();
-    p.amp_y[j] = 0.4 / (j + 1) * random.normal();
+    p.amp_x[j] = 0.4 / (j + 1) * bounded_normal(random);
+    p.amp_y[j] = 0.4 / (j + 1) * bounded_normal(random);
     p.phase_x[j] = 2.0 * kPi * random.uniform();
     p.phase_y[j] = 2.0 * kPi * random.uniform();
   }
@@ -113,7 +106,7 @@ Demonstrations make_example_demonstrations(std::uint64_t seed, int num_demos) {
     throw std::invalid_argument("example: number of demos must be in 1..1000, got " +
                                 std::to_string(num_demos));
   }
-  PortableRandom random(seed);
+  ExampleRandom random(seed);
   Demonstrations demos;
   demos.reserve(static_cast<std::size_t>(num_demos));
   for (int k = 0; k < num_demos; ++k) {

@@ -12,7 +12,7 @@
 #include "bmds/firmware_sim/bus_load.hpp"
 #include "bmds/firmware_sim/can_port.hpp"
 #include "bmds/firmware_sim/candump_log.hpp"
-#include "bmds/firmware_sim/deterministic_rng.hpp"
+#include "bmds/runtime/random.hpp"
 
 namespace bmds::fw {
 
@@ -121,7 +121,7 @@ class VirtualBus {
   std::uint64_t bus_free_ns_ = 0;
   std::uint64_t now_ns_ = 0;
   std::uint64_t order_ = 0;
-  DeterministicRng rng_;
+  bmds::Random<bmds::SplitMix64> rng_;
   TraceRecorder* trace_ = nullptr;
   VirtualBusStats stats_;
 };
