@@ -23,15 +23,17 @@ target_link_libraries(bmds_firmware_sim
   PRIVATE bmds::warnings)
 target_compile_features(bmds_firmware_sim PUBLIC cxx_std_17)
 
-# Programs. The servo simulator, the controller and the trace checker also run inside the VM
-# (vm/), so they are linked statically there unless a sanitizer is on.
+# Programs, with CLI11 (header-only) for their options (tools/tool_cli.hpp). The servo
+# simulator, the controller and the trace checker also run inside the VM (vm/), so they are
+# linked statically there unless a sanitizer is on.
+find_package(CLI11 REQUIRED)
 set(_bmds_fw_static "")
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(_bmds_fw_static -static)
 endif()
 foreach(_tool servo_sim can_controller trace_check can_busload)
   add_executable(bmds_${_tool} tools/${_tool}_main.cpp)
-  target_link_libraries(bmds_${_tool} PRIVATE bmds::firmware_sim bmds::warnings)
+  target_link_libraries(bmds_${_tool} PRIVATE bmds::firmware_sim CLI11::CLI11 bmds::warnings)
   target_link_options(bmds_${_tool} PRIVATE ${_bmds_fw_static})
 endforeach()
 
@@ -40,16 +42,19 @@ endforeach()
 set(BMDS_VM_CACHE_DIR "${CMAKE_SOURCE_DIR}/build/vm-cache" CACHE PATH
     "Where the VM test keeps Debian's kernel between runs")
 
-# Offline programs of the Katana scenario (may allocate; use the trainer's file handling).
+# Offline programs of the Katana scenario (may allocate; the model library reads and writes
+# their files).
 add_executable(bmds_katana_demos tools/katana_demos_main.cpp)
-target_link_libraries(bmds_katana_demos PRIVATE bmds::firmware_sim bmds::trainer bmds::warnings)
+target_link_libraries(bmds_katana_demos
+  PRIVATE bmds::firmware_sim bmds::model CLI11::CLI11 bmds::warnings)
 add_executable(bmds_katana_sim tools/katana_sim_main.cpp tools/katana_plots.cpp)
-target_link_libraries(bmds_katana_sim PRIVATE bmds::firmware_sim bmds::trainer bmds::warnings)
+target_link_libraries(bmds_katana_sim
+  PRIVATE bmds::firmware_sim bmds::model CLI11::CLI11 bmds::warnings)
 
 # Benchmark (not a test): wall-clock jitter of the loop, run by bench/run_jitter_benchmark.sh.
 if(BMDS_BUILD_BENCHMARKS)
   add_executable(bmds_can_jitter bench/can_jitter_main.cpp)
-  target_link_libraries(bmds_can_jitter PRIVATE bmds::firmware_sim bmds::warnings)
+  target_link_libraries(bmds_can_jitter PRIVATE bmds::firmware_sim CLI11::CLI11 bmds::warnings)
 endif()
 
 # The scenario on a generated header (the shipping path): configure with
@@ -66,7 +71,7 @@ if(BMDS_KATANA_MODEL)
   bm_add_model(TARGET bmds_katana_ds MODEL ${BMDS_KATANA_MODEL} SCALAR double NAME katana_ds)
   add_executable(bmds_katana_sim_generated tools/katana_sim_main.cpp tools/katana_plots.cpp)
   target_link_libraries(bmds_katana_sim_generated
-    PRIVATE bmds::firmware_sim bmds::trainer bmds_katana_ds bmds::warnings)
+    PRIVATE bmds::firmware_sim bmds::model bmds_katana_ds CLI11::CLI11 bmds::warnings)
   target_compile_definitions(bmds_katana_sim_generated PRIVATE
     BMDS_KATANA_MODEL_HEADER="katana_ds_model.hpp" BMDS_KATANA_MODEL_NAMESPACE=katana_ds)
 endif()

@@ -7,16 +7,13 @@
 #include <ctime>
 #include <vector>
 
-#include "../tools/cli_args.hpp"
+#include "../tools/tool_cli.hpp"
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/velocity_fields.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
 
 using namespace bmds::fw;
-
-static const char kUsage[] =
-    "usage: bmds_can_jitter [--duration-s S (default 10; 60 for the full run)] [--period-us US]\n";
 
 namespace {
 
@@ -30,11 +27,23 @@ std::uint64_t now_ns() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv, {"duration-s", "period-us"}, kUsage);
-  const double duration_s = args.number("duration-s", 10);
-  if (!(duration_s > 0 && duration_s <= 3600)) args.die("--duration-s must be within 0..3600");
-  const double period = args.number("period-us", 1000);
-  if (period < 100 || period > 100000) args.die("--period-us must be within 100..100000");
+  CLI::App app{
+      "Wall-clock jitter of the 1 kHz control loop over the simulated cell (prints "
+      "numbers, asserts nothing)."};
+  double duration_s = 10, period = 1000;
+  app.add_option("--duration-s", duration_s, "Run time, in (0, 3600]; 60 for the full run")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--period-us", period, "Loop period")
+      ->check(CLI::Range(100.0, 100000.0))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+    if (!(duration_s > 0 && duration_s <= 3600))
+      cli::refuse("--duration-s", "must be within (0, 3600]");
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
   const auto period_us = static_cast<std::uint32_t>(period);
 
   // A cell whose target keeps moving (the DS never rests), so every cycle does real work.

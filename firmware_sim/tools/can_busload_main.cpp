@@ -3,22 +3,37 @@
 #include <cstdio>
 
 #include "bmds/firmware_sim/bus_load.hpp"
-#include "cli_args.hpp"
+#include "tool_cli.hpp"
 
 using namespace bmds::fw;
 
-static const char kUsage[] =
-    "usage: bmds_can_busload [--joints N] [--rate-hz HZ] [--nominal-bps B] [--data-bps B]\n"
-    "                        [--heartbeat-hz HZ]\n";
-
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv, {"joints", "rate-hz", "nominal-bps", "data-bps", "heartbeat-hz"},
-                 kUsage);
-  const int joints = static_cast<int>(args.number("joints", 6));
-  if (joints < 1 || joints > 6) args.die("--joints must be 1..6");
-  const double rate = args.number("rate-hz", 1000);
-  const double heartbeat = args.number("heartbeat-hz", 10);
-  const Bitrates rates{args.number("nominal-bps", 1e6), args.number("data-bps", 5e6)};
+  CLI::App app{
+      "Worst-case bus load of the bmds CAN FD protocol, and of the same traffic on "
+      "classical CAN. Exit 0 when the load stays below 70 %, 1 otherwise."};
+  int joints = 6;
+  double rate = 1000, heartbeat = 10, nominal_bps = 1e6, data_bps = 5e6;
+  app.add_option("--joints", joints, "Joint nodes on the bus")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  app.add_option("--rate-hz", rate, "Control cycle rate")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--nominal-bps", nominal_bps, "Arbitration bit rate")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--data-bps", data_bps, "CAN FD data bit rate")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--heartbeat-hz", heartbeat, "Heartbeat rate of every node")
+      ->check(cli::finite())
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
+  const Bitrates rates{nominal_bps, data_bps};
   const LoadReport fd = compute_load(protocol_schedule(joints, rate, heartbeat), rates);
   std::printf("== bmds protocol, CAN FD, %d joints at %.0f Hz ==\n%s", joints, rate,
               format_load_report(fd, rates).c_str());

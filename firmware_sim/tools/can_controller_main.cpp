@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -14,38 +15,100 @@
 #include "bmds/firmware_sim/socketcan_port.hpp"
 #include "bmds/firmware_sim/velocity_fields.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
-#include "cli_args.hpp"
+#include "tool_cli.hpp"
 
 using namespace bmds::fw;
 
-static const char kUsage[] =
-    "usage: bmds_can_controller --iface IFACE --target q1,...,q6 [--duration-s S] [--gain G]\n"
-    "                           [--period-us US] [--polls-per-cycle N] [--tolerance-rad R]\n"
-    "                           [--expect-fault none|stale|silent|servo|checksum|bus|startup]\n"
-    "                           [--feedback-timeout-ms MS] [--fault-after-s S] [--fault-before-s "
-    "S]\n"
-    "                           [--clock wall|paced] [--grace-ms MS]\n"
-    "  --fault-after-s, --fault-before-s: the expected fault must come within [S, S'] (e.g.\n"
-    "  from the injection time to the detection deadline).\n"
-    "  --clock paced: virtual time, one period per SYNC once every node that answered the\n"
-    "  previous SYNC has answered (run the servos with --clock paced too); a node that has not\n"
-    "  answered within --grace-ms of wall-clock time (default 2000) is not waited for until it\n"
-    "  answers again. Durations and timeouts are then in virtual time.\n"
-    "  Exit 0 when the run ended as expected (converged within R without a fault, or the\n"
-    "  expected fault), 1 otherwise, 2 for bad arguments.\n";
-
 namespace {
 
-ControllerFault parse_fault(const cli::Args& args) {
-  const std::string s = args.text("expect-fault", "none");
-  if (s == "none") return ControllerFault::kNone;
-  if (s == "stale") return ControllerFault::kStaleFeedback;
-  if (s == "silent") return ControllerFault::kSilentNode;
-  if (s == "servo") return ControllerFault::kServoFault;
-  if (s == "checksum") return ControllerFault::kChecksumError;
-  if (s == "bus") return ControllerFault::kBusError;
-  if (s == "startup") return ControllerFault::kStartupTimeout;
-  args.die("--expect-fault: unknown fault '" + s + "'");
+// The names of --expect-fault.
+const std::map<std::string, ControllerFault> kFaultNames = {
+    {"none", ControllerFault::kNone},
+    {"stale", ControllerFault::kStaleFeedback},
+    {"silent", ControllerFault::kSilentNode},
+    {"servo", ControllerFault::kServoFault},
+    {"checksum", ControllerFault::kChecksumError},
+    {"bus", ControllerFault::kBusError},
+    {"startup", ControllerFault::kStartupTimeout}};
+
+struct Options {
+  std::string iface;
+  std::vector<double> target;
+  double duration_s = 4.0;
+  double gain_per_s = 1.5;
+  double period_us = 1000;
+  double polls_per_cycle = 4;
+  double tolerance_rad = 0.01;
+  std::string expect_fault = "none";  ///< a key of kFaultNames
+  double feedback_timeout_ms = -1;    ///< < 0: 3 periods with the paced clock, else 20 ms
+  double fault_after_s = 0.0;
+  double fault_before_s = 1e9;
+  std::string clock = "wall";
+  double grace_ms = 2000;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--iface", o.iface, "SocketCAN interface (vcan0, can0)")->required();
+  app.add_option("--target", o.target, "Target joint angles q1,...,q6 [rad], within the limits")
+      ->required()
+      ->delimiter(',')
+      ->expected(katana::kJoints)
+      ->check(cli::finite());
+  app.add_option("--duration-s", o.duration_s, "Run time, in (0, 86400]")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--gain", o.gain_per_s, "Gain of the linear attractor [1/s]")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--period-us", o.period_us, "Control period")
+      ->check(CLI::Range(250.0, 100000.0))
+      ->capture_default_str();
+  app.add_option("--polls-per-cycle", o.polls_per_cycle, "Wall clock: polls of the bus per period")
+      ->check(CLI::Range(1.0, 20.0))
+      ->capture_default_str();
+  app.add_option("--tolerance-rad", o.tolerance_rad, "Converged: every joint within this")
+      ->check(cli::finite())
+      ->capture_default_str();
+  std::vector<std::string> fault_names;
+  for (const auto& entry : kFaultNames) fault_names.push_back(entry.first);
+  app.add_option("--expect-fault", o.expect_fault, "The fault the run must end with")
+      ->check(CLI::IsMember(fault_names))
+      ->capture_default_str();
+  app.add_option("--feedback-timeout-ms", o.feedback_timeout_ms,
+                 "Feedback older than this is stale; default 3 periods with --clock paced, "
+                 "else 20")
+      ->check(CLI::Range(1.0, 10000.0));
+  app.add_option("--fault-after-s", o.fault_after_s,
+                 "The expected fault must come at or after S (e.g. the injection time)")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--fault-before-s", o.fault_before_s,
+                 "... and before S (e.g. the detection deadline)")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--clock", o.clock,
+                 "paced: virtual time, one period per SYNC once every node that answered the "
+                 "previous SYNC has answered (run the servos with --clock paced too); durations "
+                 "and timeouts are then virtual")
+      ->check(CLI::IsMember({"wall", "paced"}))
+      ->capture_default_str();
+  app.add_option("--grace-ms", o.grace_ms,
+                 "Paced clock: a node that has not answered within this much wall-clock time is "
+                 "not waited for until it answers again")
+      ->check(CLI::Range(1.0, 600000.0))
+      ->capture_default_str();
+}
+
+void check_options(Options& o) {
+  if (!katana::within_limits(o.target.data())) cli::refuse("--target", "outside the joint limits");
+  if (!(o.duration_s > 0 && o.duration_s <= 86400))
+    cli::refuse("--duration-s", "must be within (0, 86400]");
+  // Virtual time keeps the servos' timing: the configuration's 3 periods, as on the virtual
+  // bus. A wall clock on a non-real-time kernel needs a looser default.
+  if (o.feedback_timeout_ms < 0)
+    o.feedback_timeout_ms = o.clock == "paced" ? 3e-3 * o.period_us : 20;
+  if (!(o.feedback_timeout_ms >= 1 && o.feedback_timeout_ms <= 10000))
+    cli::refuse("--feedback-timeout-ms", "must be within 1..10000");
 }
 
 using Controller = JointController<katana::kJoints, LinearAttractorField<katana::kJoints>>;
@@ -92,42 +155,32 @@ void run_paced(Controller& controller, SocketCanPort& bus, InboxPort& inbox,
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"iface", "target", "duration-s", "gain", "period-us", "polls-per-cycle",
-                  "tolerance-rad", "expect-fault", "feedback-timeout-ms", "fault-after-s",
-                  "fault-before-s", "clock", "grace-ms"},
-                 kUsage);
-  if (!args.has("iface")) args.die("--iface is required");
-  if (!args.has("target")) args.die("--target is required");
-  const std::vector<double> target = args.numbers("target", katana::kJoints);
-  if (!katana::within_limits(target.data())) args.die("--target: outside the joint limits");
-  const double period = args.number("period-us", 1000);
-  if (period < 250 || period > 100000) args.die("--period-us must be within 250..100000");
-  const double polls = args.number("polls-per-cycle", 4);
-  if (polls < 1 || polls > 20) args.die("--polls-per-cycle must be within 1..20");
-  const double duration_s = args.number("duration-s", 4.0);
-  if (duration_s <= 0 || duration_s > 86400) args.die("--duration-s must be within 0..86400");
-  const double tolerance = args.number("tolerance-rad", 0.01);
-  const ControllerFault expected = parse_fault(args);
-  const std::string clock = args.text("clock", "wall");
-  if (clock != "wall" && clock != "paced") args.die("--clock must be wall or paced");
-  const double grace_ms = args.number("grace-ms", 2000);
-  if (grace_ms < 1 || grace_ms > 600000) args.die("--grace-ms must be within 1..600000");
+  CLI::App app{
+      "The joint controller on a SocketCAN interface, following a linear attractor to "
+      "--target. Exit 0 when the run ended as expected (converged within "
+      "--tolerance-rad without a fault, or the expected fault in its window), 1 "
+      "otherwise, 2 for bad arguments."};
+  Options o;
+  add_options(app, o);
+  try {
+    app.parse(argc, argv);
+    check_options(o);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
+  const std::vector<double>& target = o.target;
+  const double period = o.period_us;
+  const ControllerFault expected = kFaultNames.at(o.expect_fault);
 
   LinearAttractorField<katana::kJoints> field;
   for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = target[j];
-  field.gain_per_s = args.number("gain", 1.5);
+  field.gain_per_s = o.gain_per_s;
 
-  const bool paced = clock == "paced";
-  // Virtual time keeps the servos' timing: the configuration's 3 periods, as on the virtual
-  // bus. A wall clock on a non-real-time kernel needs a looser default.
-  const double feedback_timeout_ms = args.number("feedback-timeout-ms", paced ? 3e-3 * period : 20);
-  if (feedback_timeout_ms < 1 || feedback_timeout_ms > 10000)
-    args.die("--feedback-timeout-ms must be within 1..10000");
+  const bool paced = o.clock == "paced";
   const std::uint64_t t0 = monotonic_us();
   std::unique_ptr<SocketCanPort> port;
   try {
-    port = std::make_unique<SocketCanPort>(args.text("iface", ""), t0);
+    port = std::make_unique<SocketCanPort>(o.iface, t0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bmds_can_controller: %s\n", e.what());
     return 1;
@@ -138,15 +191,15 @@ int main(int argc, char** argv) {
   Controller controller;
   ControllerConfig<katana::kJoints> config =
       katana::controller_config(static_cast<std::uint32_t>(period));
-  config.feedback_timeout_us = static_cast<std::uint32_t>(feedback_timeout_ms * 1000);
+  config.feedback_timeout_us = static_cast<std::uint32_t>(o.feedback_timeout_ms * 1000);
   config.startup_timeout_us = 3000000;
-  const auto end_us = static_cast<std::uint64_t>(duration_s * 1e6);
+  const auto end_us = static_cast<std::uint64_t>(o.duration_s * 1e6);
   if (paced) {
     controller.configure(config, field, inbox, 0);
-    run_paced(controller, *port, inbox, config, end_us, static_cast<int>(grace_ms));
+    run_paced(controller, *port, inbox, config, end_us, static_cast<int>(o.grace_ms));
   } else {
     controller.configure(config, field, *port, 0);
-    run_wall_clock(controller, t0, static_cast<std::uint32_t>(period / polls), end_us);
+    run_wall_clock(controller, t0, static_cast<std::uint32_t>(period / o.polls_per_cycle), end_us);
   }
 
   double max_error = 0.0;
@@ -169,12 +222,12 @@ int main(int argc, char** argv) {
                 to_string(controller.fault().reason));
     return 1;
   }
-  if (expected == ControllerFault::kNone && max_error > tolerance) {
-    std::printf("controller: FAIL: not converged (%.5f > %.5f rad)\n", max_error, tolerance);
+  if (expected == ControllerFault::kNone && max_error > o.tolerance_rad) {
+    std::printf("controller: FAIL: not converged (%.5f > %.5f rad)\n", max_error, o.tolerance_rad);
     return 1;
   }
-  const double fault_after_s = args.number("fault-after-s", 0.0);
-  const double fault_before_s = args.number("fault-before-s", 1e9);
+  const double fault_after_s = o.fault_after_s;
+  const double fault_before_s = o.fault_before_s;
   const double fault_s = static_cast<double>(controller.fault().at_us) * 1e-6;
   if (expected != ControllerFault::kNone &&
       !(fault_s >= fault_after_s && fault_s < fault_before_s)) {

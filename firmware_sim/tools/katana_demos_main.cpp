@@ -5,32 +5,40 @@
 
 #include "bmds/firmware_sim/katana_task.hpp"
 #include "bmds/model/atomic_write.hpp"
-#include "cli_args.hpp"
+#include "tool_cli.hpp"
 
 using namespace bmds::fw;
 
-static const char kUsage[] =
-    "usage: bmds_katana_demos --out FILE.csv [--count N (3..5 recommended)] [--seed S] [--dt S]\n";
-
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv, {"out", "count", "seed", "dt"}, kUsage);
-  if (!args.has("out")) args.die("--out is required");
-  const double count = args.number("count", 5);
-  if (count < 1 || count > 50 || count != static_cast<int>(count))
-    args.die("--count must be an integer within 1..50");
-  const double seed = args.number("seed", 1);
-  if (seed < 0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
-    args.die("--seed must be a non-negative integer");
-  const double dt = args.number("dt", 0.01);
-  if (!(dt >= 0.001 && dt <= 0.1)) args.die("--dt must be within 0.001..0.1 s");
+  CLI::App app{
+      "Writes the Katana obstacle-task demonstrations (joint space) as CSV for "
+      "`bmds train`."};
+  std::string out;
+  int count = 5;
+  std::uint64_t seed = 1;
+  double dt = 0.01;
+  app.add_option("--out", out, "CSV file to write (atomically)")->required();
+  app.add_option("--count", count, "Demonstrations (3..5 recommended)")
+      ->check(CLI::Range(1, 50))
+      ->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the human-like variation")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--dt", dt, "Sample period [s]")
+      ->check(CLI::Range(0.001, 0.1) & cli::finite())
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
   try {
     const katana::Task task;
-    const auto demos =
-        katana::generate_demos(task, static_cast<int>(count), static_cast<std::uint64_t>(seed), dt);
-    bmds::model::write_file_atomically(args.text("out", ""), katana::demos_to_csv(demos));
+    const auto demos = katana::generate_demos(task, count, seed, dt);
+    bmds::model::write_file_atomically(out, katana::demos_to_csv(demos));
     const auto goal = katana::target_joints(task);
-    std::printf("katana demos: %zu written to %s (seed %.0f)\n", demos.size(),
-                args.text("out", "").c_str(), seed);
+    std::printf("katana demos: %zu written to %s (seed %llu)\n", demos.size(), out.c_str(),
+                static_cast<unsigned long long>(seed));
     std::printf("target joints [rad]:");
     for (double g : goal) std::printf(" %.4f", g);
     std::printf("\n");

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,8 @@
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/random.hpp"
-#include "cli_args.hpp"
 #include "katana_plots.hpp"
+#include "tool_cli.hpp"
 
 // Built with a generated header (firmware_sim/CMakeLists.txt, BMDS_KATANA_MODEL): `--model
 // generated` runs the compiled-in constexpr model, the shipping path.
@@ -33,28 +34,78 @@ using Joints = std::array<double, katana::kJoints>;
 // --push drags the joint over 50 ms (a shove, peak speed pi/2 x displacement / 50 ms).
 constexpr std::uint64_t kPushDurationUs = 50000;
 
-static const char kUsage[] =
-    "usage: bmds_katana_sim --demos DEMOS.csv [--model MODEL.json] [--random-starts N]\n"
-    "                       [--seed S] [--push JOINT,AT_S,RAD] [--duration-s S]\n"
-    "                       [--tolerance-m M] [--clearance-m M] [--trace FILE.log]\n"
-    "                       [--paths FILE.csv] [--plots PREFIX]\n"
-    "  --model generated: the model compiled in from a generated header (if built with one).\n"
-    "  Without --model: a linear joint-space attractor to the demos' end (obstacle-blind).\n"
-    "  --plots PREFIX: gnuplot figures PREFIX_joints.png (run 1) and PREFIX_tool_path.png.\n"
-    "  Exit 0 when every run converged within the tolerance, kept the clearance, commanded\n"
-    "  nothing outside the limits and raised no fault; 1 otherwise; 2 for bad input.\n";
-
 namespace {
 
+struct Options {
+  std::string demos;
+  std::string model;  ///< a model file, "generated", or empty: the linear attractor
+  int random_starts = 20;
+  std::uint64_t seed = 1;
+  std::vector<double> push;  ///< joint (1..6), time [s], displacement [rad]; empty: none
+  double duration_s = 10.0;
+  double tolerance_m = 0.01;
+  double clearance_m = 0.02;
+  std::string trace, paths, plots;  ///< empty: not written
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--demos", o.demos, "Demonstrations (CSV of bmds_katana_demos): the starts")
+      ->required();
+  app.add_option("--model", o.model,
+                 "Model file of `bmds train`; 'generated': the model compiled in from a generated "
+                 "header (if built with one); none: a linear joint-space attractor to the demos' "
+                 "end (obstacle-blind)");
+  app.add_option("--random-starts", o.random_starts, "Random starts near the demo starts")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "Seed of the random starts and of the bus")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--push", o.push, "JOINT,AT_S,RAD: drag a joint by RAD over 50 ms at AT_S")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(cli::finite());
+  app.add_option("--duration-s", o.duration_s, "Simulated time per run, in (0, 120]")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--tolerance-m", o.tolerance_m, "Converged: the tool within this of the target")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--clearance-m", o.clearance_m, "Required clearance from the box")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--trace", o.trace, "candump log of run 1 to write");
+  app.add_option("--paths", o.paths, "Tool paths of every run to write (CSV)");
+  app.add_option("--plots", o.plots,
+                 "gnuplot figures PREFIX_joints.png (run 1) and PREFIX_tool_path.png");
+}
+
+void check_options(const Options& o) {
+  if (!(o.duration_s > 0 && o.duration_s <= 120))
+    cli::refuse("--duration-s", "must be within (0, 120]");
+  if (!o.push.empty()) {
+    const int joint = static_cast<int>(o.push[0]);
+    if (joint < 1 || joint > katana::kJoints) cli::refuse("--push", "joint must be 1..6");
+    if (!(o.push[1] >= 0 && o.push[1] <= 86400))
+      cli::refuse("--push", "time must be within 0..86400 s");
+    if (!(std::fabs(o.push[2]) <= 3.0))
+      cli::refuse("--push", "displacement must be within -3..3 rad");
+  }
+}
+
+/// Bad input that is no usage error (a file): exit code 2 as well.
+[[noreturn]] void bad_input(const std::string& message) {
+  throw std::runtime_error(message);
+}
+
 /// First sample of every demo and the common end, from the project CSV (demo,t,x1..x6,...).
-void read_demo_starts(const cli::Args& args, const std::string& path, std::vector<Joints>& starts,
-                      Joints& end) {
+void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Joints& end) {
   std::ifstream in(path);
-  if (!in) args.die(path + ": cannot open");
+  if (!in) bad_input(path + ": cannot open");
   std::string line;
   std::getline(in, line);
   if (line.rfind("demo,t,x1,x2,x3,x4,x5,x6", 0) != 0)
-    args.die(path + ":1: header must start with demo,t,x1,...,x6");
+    bad_input(path + ":1: header must start with demo,t,x1,...,x6");
   int line_no = 1;
   std::string last_demo;
   while (std::getline(in, line)) {
@@ -67,18 +118,18 @@ void read_demo_starts(const cli::Args& args, const std::string& path, std::vecto
     Joints q{};
     for (int j = 0; j < katana::kJoints; ++j) {
       if (!std::getline(ss, field, ','))
-        args.die(path + ":" + std::to_string(line_no) + ": missing x" + std::to_string(j + 1));
+        bad_input(path + ":" + std::to_string(line_no) + ": missing x" + std::to_string(j + 1));
       char* e = nullptr;
       q[static_cast<std::size_t>(j)] = std::strtod(field.c_str(), &e);
       if (e == field.c_str() || *e != '\0' || !std::isfinite(q[static_cast<std::size_t>(j)]))
-        args.die(path + ":" + std::to_string(line_no) + ": x" + std::to_string(j + 1) +
-                 " is not a finite number");
+        bad_input(path + ":" + std::to_string(line_no) + ": x" + std::to_string(j + 1) +
+                  " is not a finite number");
     }
     if (demo != last_demo) starts.push_back(q);
     last_demo = demo;
     end = q;
   }
-  if (starts.empty()) args.die(path + ": no demonstrations");
+  if (starts.empty()) bad_input(path + ": no demonstrations");
 }
 
 struct RunResult {
@@ -91,26 +142,22 @@ struct RunResult {
 
 template <typename Field>
 RunResult run_one(const Field& field, const Joints& start, const katana::Task& task,
-                  const cli::Args& args, bool keep_trace, std::string* trace_text,
-                  std::string* paths, katana::PlotData* plot, int run_index) {
+                  const Options& o, bool keep_trace, std::string* trace_text, std::string* paths,
+                  katana::PlotData* plot, int run_index) {
   ServoParams servos[katana::kJoints];
   for (int j = 0; j < katana::kJoints; ++j)
     servos[j] = katana::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
-  options.seed = static_cast<std::uint64_t>(args.number("seed", 1));
-  const double duration_s = args.number("duration-s", 10.0);
+  options.seed = o.seed;
+  const double duration_s = o.duration_s;
   options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
   VirtualRig<katana::kJoints, Field> rig(options, servos, katana::controller_config(), field);
-  if (args.has("push")) {
-    const std::vector<double> p = args.numbers("push", 3);
-    const int joint = static_cast<int>(p[0]);
-    if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
-    if (!(p[1] >= 0 && p[1] <= 86400)) args.die("--push: time must be within 0..86400 s");
-    if (!(std::fabs(p[2]) <= 3.0)) args.die("--push: displacement must be within -3..3 rad");
-    rig.add_push(joint - 1,
-                 ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, kPushDurationUs});
+  if (!o.push.empty()) {
+    const int joint = static_cast<int>(o.push[0]);
+    rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(o.push[1] * 1e6), o.push[2], 0,
+                                         kPushDurationUs});
   }
-  const double tolerance_m = args.number("tolerance-m", 0.01);
+  const double tolerance_m = o.tolerance_m;
   RunResult r;
   char buf[160];
   if (plot != nullptr) {
@@ -172,11 +219,11 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
 
 template <typename Field>
 int run_all(const Field& field, const std::vector<Joints>& starts, int demo_count,
-            const katana::Task& task, const cli::Args& args) {
-  const double clearance_required = args.number("clearance-m", 0.02);
+            const katana::Task& task, const Options& o) {
+  const double clearance_required = o.clearance_m;
   std::string trace_text, paths = "run,t,x,y,z,clearance\n";
   katana::PlotData plot;
-  katana::PlotData* plot_ptr = args.has("plots") ? &plot : nullptr;
+  katana::PlotData* plot_ptr = o.plots.empty() ? nullptr : &plot;
   int failures = 0;
   double worst_clearance = 1e9, worst_error = 0, load = 0;
   std::uint64_t late = 0, cycles = 0;
@@ -185,8 +232,8 @@ int run_all(const Field& field, const std::vector<Joints>& starts, int demo_coun
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const bool first = i == 0;
     const RunResult r =
-        run_one(field, starts[i], task, args, first && args.has("trace"), &trace_text,
-                args.has("paths") ? &paths : nullptr, plot_ptr, static_cast<int>(i + 1));
+        run_one(field, starts[i], task, o, first && !o.trace.empty(), &trace_text,
+                o.paths.empty() ? nullptr : &paths, plot_ptr, static_cast<int>(i + 1));
     const bool ok = r.converged && r.min_clearance_m >= clearance_required && r.violations == 0 &&
                     r.fault.empty();
     failures += ok ? 0 : 1;
@@ -201,46 +248,31 @@ int run_all(const Field& field, const std::vector<Joints>& starts, int demo_coun
                 static_cast<unsigned long long>(r.late), r.fault.empty() ? "-" : r.fault.c_str(),
                 ok ? "" : "   <- FAIL");
   }
-  if (args.has("trace")) bmds::model::write_file_atomically(args.text("trace", ""), trace_text);
-  if (args.has("paths")) bmds::model::write_file_atomically(args.text("paths", ""), paths);
+  if (!o.trace.empty()) bmds::model::write_file_atomically(o.trace, trace_text);
+  if (!o.paths.empty()) bmds::model::write_file_atomically(o.paths, paths);
   std::printf(
       "summary: %zu runs, %d failed; worst final error %.4f m (tolerance %.3f m), worst "
       "clearance %.4f m (required %.3f m)\n",
-      starts.size(), failures, worst_error, args.number("tolerance-m", 0.01), worst_clearance,
-      clearance_required);
+      starts.size(), failures, worst_error, o.tolerance_m, worst_clearance, clearance_required);
   std::printf(
       "summary: %llu control cycles at 1 kHz, %llu late feedback samples, bus load %.1f %%\n",
       static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(late), 100.0 * load);
-  if (args.has("trace"))
-    std::printf("trace (run 1, candump log): %s\n", args.text("trace", "").c_str());
-  if (args.has("paths")) std::printf("tool paths (CSV): %s\n", args.text("paths", "").c_str());
+  if (!o.trace.empty()) std::printf("trace (run 1, candump log): %s\n", o.trace.c_str());
+  if (!o.paths.empty()) std::printf("tool paths (CSV): %s\n", o.paths.c_str());
   if (plot_ptr != nullptr) {
-    const std::vector<std::string> figures =
-        katana::write_plots(args.text("plots", ""), plot, task);
+    const std::vector<std::string> figures = katana::write_plots(o.plots, plot, task);
     std::printf("plots (gnuplot): %s %s\n", figures[0].c_str(), figures[1].c_str());
   }
   return failures == 0 ? 0 : 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"demos", "model", "random-starts", "seed", "push", "duration-s", "tolerance-m",
-                  "clearance-m", "trace", "paths", "plots"},
-                 kUsage);
-  if (!args.has("demos")) args.die("--demos is required");
-  const double duration_s = args.number("duration-s", 10.0);
-  if (!(duration_s > 0 && duration_s <= 120)) args.die("--duration-s must be within 0..120");
-  const double random_starts = args.number("random-starts", 20);
-  if (random_starts < 0 || random_starts > 1000) args.die("--random-starts must be 0..1000");
-  std::vector<Joints> starts;
-  Joints end{};
-  read_demo_starts(args, args.text("demos", ""), starts, end);
-  const int demo_count = static_cast<int>(starts.size());
-  bmds::Random<bmds::SplitMix64> rng(static_cast<std::uint64_t>(args.number("seed", 1)) + 1000);
-  for (int i = 0; i < static_cast<int>(random_starts); ++i) {
-    Joints q = starts[static_cast<std::size_t>(i % demo_count)];
+/// The runs of the scenario: every demo start, then random starts near them.
+std::vector<Joints> all_starts(const std::vector<Joints>& demo_starts, const Options& o) {
+  std::vector<Joints> starts = demo_starts;
+  const std::size_t demo_count = demo_starts.size();
+  bmds::Random<bmds::SplitMix64> rng(o.seed + 1000);
+  for (int i = 0; i < o.random_starts; ++i) {
+    Joints q = demo_starts[static_cast<std::size_t>(i) % demo_count];
     for (int j = 0; j < katana::kJoints; ++j) {
       double& v = q[static_cast<std::size_t>(j)];
       v = std::fmin(std::fmax(v + rng.uniform(-0.05, 0.05), katana::kMinAngleRad[j] + 0.05),
@@ -248,50 +280,78 @@ int main(int argc, char** argv) {
     }
     starts.push_back(q);
   }
+  return starts;
+}
+
+/// Runs the scenario with the field --model names.
+int run_scenario(const Options& o) {
+  std::vector<Joints> demo_starts;
+  Joints end{};
+  read_demo_starts(o.demos, demo_starts, end);
+  const int demo_count = static_cast<int>(demo_starts.size());
+  const std::vector<Joints> starts = all_starts(demo_starts, o);
   const katana::Task task;
   std::printf("katana scenario: %d demo starts + %d random starts, %.1f s each\n", demo_count,
-              static_cast<int>(random_starts), duration_s);
-  try {
-    if (args.text("model", "") == "generated") {
+              o.random_starts, o.duration_s);
+  if (o.model == "generated") {
 #if defined(BMDS_KATANA_MODEL_HEADER)
-      namespace model = BMDS_KATANA_MODEL_NAMESPACE;
-      static_assert(model::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
-      std::printf("generated model %s: %d Gaussians\n", model::kModelSha256, model::kNumGaussians);
-      ModelViewField<model::View> field;
-      field.view = &model::kModel;
-      return run_all(field, starts, demo_count, task, args);
+    namespace generated = BMDS_KATANA_MODEL_NAMESPACE;
+    static_assert(generated::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
+    std::printf("generated model %s: %d Gaussians\n", generated::kModelSha256,
+                generated::kNumGaussians);
+    ModelViewField<generated::View> field;
+    field.view = &generated::kModel;
+    return run_all(field, starts, demo_count, task, o);
 #else
-      args.die(
-          "--model generated: this build has no generated header (configure with "
-          "-DBMDS_KATANA_MODEL=model.json)");
+    bad_input(
+        "--model generated: this build has no generated header (configure with "
+        "-DBMDS_KATANA_MODEL=model.json)");
 #endif
-    }
-    if (args.has("model")) {
-      const bmds::model::ModelFile model = bmds::model::read_model_file(args.text("model", ""));
-      if (model.dim != katana::kJoints)
-        args.die(args.text("model", "") + ": dim is " + std::to_string(model.dim) +
-                 ", the Katana scenario needs 6 (joint space)");
-      const bmds::model::PackedModel packed =
-          bmds::model::pack_model(model.target, model.gaussians, model.delta);
-      // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
-      // dynamic view, with the fixed-size vectors a generated header has.
-      using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
-      const bmds::model::PackedView dynamic_view = packed.view();
-      const KatanaView view{
-          dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
-          dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,
-          dynamic_view.normal,   dynamic_view.log_delta_k};
-      std::printf("model %s: %d Gaussians\n", args.text("model", "").c_str(), view.num_gaussians);
-      ModelViewField<KatanaView> field;
-      field.view = &view;
-      return run_all(field, starts, demo_count, task, args);
-    }
-    LinearAttractorField<katana::kJoints> field;
-    for (int j = 0; j < katana::kJoints; ++j)
-      field.target_rad[j] = end[static_cast<std::size_t>(j)];
-    field.gain_per_s = 1.5;
-    std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
-    return run_all(field, starts, demo_count, task, args);
+  }
+  if (!o.model.empty()) {
+    const bmds::model::ModelFile model = bmds::model::read_model_file(o.model);
+    if (model.dim != katana::kJoints)
+      bad_input(o.model + ": dim is " + std::to_string(model.dim) +
+                ", the Katana scenario needs 6 (joint space)");
+    const bmds::model::PackedModel packed =
+        bmds::model::pack_model(model.target, model.gaussians, model.delta);
+    // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
+    // dynamic view, with the fixed-size vectors a generated header has.
+    using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
+    const bmds::model::PackedView dynamic_view = packed.view();
+    const KatanaView view{
+        dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
+        dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,
+        dynamic_view.normal,   dynamic_view.log_delta_k};
+    std::printf("model %s: %d Gaussians\n", o.model.c_str(), view.num_gaussians);
+    ModelViewField<KatanaView> field;
+    field.view = &view;
+    return run_all(field, starts, demo_count, task, o);
+  }
+  LinearAttractorField<katana::kJoints> field;
+  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = end[static_cast<std::size_t>(j)];
+  field.gain_per_s = 1.5;
+  std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
+  return run_all(field, starts, demo_count, task, o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "The Katana obstacle scenario closed-loop on the virtual CAN bus. Exit 0 when "
+      "every run converged within the tolerance, kept the clearance, commanded nothing "
+      "outside the limits and raised no fault; 1 otherwise; 2 for bad input."};
+  Options o;
+  add_options(app, o);
+  try {
+    app.parse(argc, argv);
+    check_options(o);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
+  try {
+    return run_scenario(o);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bmds_katana_sim: %s\n", e.what());
     return 2;

@@ -11,23 +11,75 @@
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/socketcan_port.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
-#include "cli_args.hpp"
+#include "tool_cli.hpp"
 
 using namespace bmds::fw;
 
-static const char kUsage[] =
-    "usage: bmds_servo_sim --iface IFACE [--duration-s S] [--start q1,...,q6] [--tick-us US]\n"
-    "                      [--push JOINT,AT_S,RAD] [--silent-after-s S] [--watchdog-ms MS]\n"
-    "                      [--corrupt-at-s S] [--clock wall|paced] [--period-us US]\n"
-    "  Simulates the six joint servos of the Katana-like arm on IFACE (vcan0, can0).\n"
-    "  --silent-after-s: all nodes stop sending and receiving at S (a node failure).\n"
-    "  --corrupt-at-s: the first FEEDBACK of node 1 after S leaves with one payload bit flipped\n"
-    "  (a fault on the path that only the payload checksum catches).\n"
-    "  --clock paced: virtual time, SYNC n at (n - 1) x --period-us (default 1000); prints\n"
-    "  'servo sim: ready' once listening, ends after the SYNC at --duration-s, or when the bus\n"
-    "  has been quiet for 10 s of wall-clock time. Every time above is then virtual.\n";
-
 namespace {
+
+struct Options {
+  std::string iface;
+  double duration_s = 5.0;
+  std::vector<double> start = std::vector<double>(katana::kJoints, 0.0);
+  double tick_us = 200.0;
+  std::vector<double> push;    ///< joint (1..6), time [s], displacement [rad]; empty: none
+  double silent_after_s = -1;  ///< < 0: duration_s + 1 (never)
+  double watchdog_ms = 20;
+  double corrupt_at_s = -1;
+  std::string clock = "wall";
+  double period_us = 1000;
+};
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("--iface", o.iface, "SocketCAN interface (vcan0, can0)")->required();
+  app.add_option("--duration-s", o.duration_s, "Run time, in (0, 86400]")
+      ->check(cli::finite())
+      ->capture_default_str();
+  app.add_option("--start", o.start, "Initial joint angles q1,...,q6 [rad]")
+      ->delimiter(',')
+      ->expected(katana::kJoints)
+      ->check(cli::finite());
+  app.add_option("--tick-us", o.tick_us, "Wall clock: each node polls its socket this often")
+      ->check(CLI::Range(10.0, 10000.0))
+      ->capture_default_str();
+  app.add_option("--push", o.push, "JOINT,AT_S,RAD: drag a joint by RAD over 50 ms at AT_S")
+      ->delimiter(',')
+      ->expected(3)
+      ->check(cli::finite());
+  app.add_option("--silent-after-s", o.silent_after_s,
+                 "All nodes stop sending and receiving at S (a node failure); default: never")
+      ->check(CLI::Range(0.0, 86400.0));
+  app.add_option("--watchdog-ms", o.watchdog_ms, "A node stops without a COMMAND for this long")
+      ->check(CLI::Range(1.0, 10000.0))
+      ->capture_default_str();
+  app.add_option("--corrupt-at-s", o.corrupt_at_s,
+                 "The first FEEDBACK of node 1 after S leaves with one payload bit flipped (a "
+                 "fault only the payload checksum catches)")
+      ->check(cli::finite());
+  app.add_option("--clock", o.clock,
+                 "paced: virtual time, SYNC n at (n - 1) x --period-us; prints 'servo sim: "
+                 "ready' once listening, ends after the SYNC at --duration-s or when the bus has "
+                 "been quiet for 10 s of wall-clock time; every time above is then virtual")
+      ->check(CLI::IsMember({"wall", "paced"}))
+      ->capture_default_str();
+  app.add_option("--period-us", o.period_us, "Paced clock: virtual time between SYNCs")
+      ->check(CLI::Range(250.0, 100000.0))
+      ->capture_default_str();
+}
+
+void check_options(Options& o) {
+  if (!(o.duration_s > 0 && o.duration_s <= 86400))
+    cli::refuse("--duration-s", "must be within (0, 86400]");
+  if (o.silent_after_s < 0) o.silent_after_s = o.duration_s + 1.0;
+  if (!o.push.empty()) {
+    const int joint = static_cast<int>(o.push[0]);
+    if (joint < 1 || joint > katana::kJoints) cli::refuse("--push", "joint must be 1..6");
+    if (!(o.push[1] >= 0 && o.push[1] <= 86400))
+      cli::refuse("--push", "time must be within 0..86400 s");
+    if (!(std::fabs(o.push[2]) <= 3.0))
+      cli::refuse("--push", "displacement must be within -3..3 rad");
+  }
+}
 
 /// Flips one payload bit of the first FEEDBACK sent at or after `at_us` (fault injection on a
 /// real bus, where the CAN controller's own CRC would otherwise protect the frame).
@@ -106,35 +158,25 @@ void run_paced(Nodes& nodes, std::vector<std::unique_ptr<InboxPort>>& inboxes, S
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv,
-                 {"iface", "duration-s", "start", "tick-us", "push", "silent-after-s",
-                  "watchdog-ms", "corrupt-at-s", "clock", "period-us"},
-                 kUsage);
-  if (!args.has("iface")) args.die("--iface is required");
-  const std::string iface = args.text("iface", "");
-  const double duration_s = args.number("duration-s", 5.0);
-  const double tick = args.number("tick-us", 200.0);
-  if (tick < 10 || tick > 10000) args.die("--tick-us must be within 10..10000");
-  std::vector<double> start(katana::kJoints, 0.0);
-  if (args.has("start")) start = args.numbers("start", katana::kJoints);
-  const double silent_after_s = args.number("silent-after-s", duration_s + 1.0);
-  if (duration_s <= 0 || duration_s > 86400) args.die("--duration-s must be within 0..86400");
-  if (silent_after_s < 0 || silent_after_s > 86400)
-    args.die("--silent-after-s must be within 0..86400");
-
-  const std::string clock = args.text("clock", "wall");
-  if (clock != "wall" && clock != "paced") args.die("--clock must be wall or paced");
-  const bool paced = clock == "paced";
-  const double period = args.number("period-us", 1000);
-  if (period < 250 || period > 100000) args.die("--period-us must be within 250..100000");
-  const double watchdog_ms = args.number("watchdog-ms", 20);
-  if (watchdog_ms < 1 || watchdog_ms > 10000) args.die("--watchdog-ms must be within 1..10000");
+  CLI::App app{
+      "Simulates the six joint servos of the Katana-like arm on a SocketCAN interface, "
+      "one socket per node. Exit 0 after the run, 1 when the interface cannot be used, "
+      "2 for bad arguments."};
+  Options o;
+  add_options(app, o);
+  try {
+    app.parse(argc, argv);
+    check_options(o);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
+  const std::string& iface = o.iface;
+  const bool paced = o.clock == "paced";
   const std::uint64_t t0 = monotonic_us();
   std::vector<std::unique_ptr<SocketCanPort>> ports;
   std::vector<std::unique_ptr<InboxPort>> inboxes;
   std::unique_ptr<SocketCanPort> bus;
   Nodes nodes;
-  const double corrupt_at_s = args.number("corrupt-at-s", -1);
   std::unique_ptr<CorruptingPort> corrupting;
   // A servo only listens to CONTROL, SYNC and COMMAND (its CAN controller's filter).
   const std::uint32_t ids[3] = {kControlId, kSyncId, kCommandId};
@@ -147,16 +189,16 @@ int main(int argc, char** argv) {
     for (int j = 0; j < katana::kJoints; ++j) {
       ports.push_back(std::make_unique<SocketCanPort>(iface, t0));
       ports.back()->set_filters(ids, masks, paced ? 0 : 3);  // paced: receives through `bus`
-      ServoParams params = katana::servo_params(j + 1, start[j]);
-      params.watchdog_timeout_us = static_cast<std::uint32_t>(watchdog_ms * 1000);
+      ServoParams params = katana::servo_params(j + 1, o.start[j]);
+      params.watchdog_timeout_us = static_cast<std::uint32_t>(o.watchdog_ms * 1000);
       CanPort* port = ports.back().get();
       if (paced) {
         inboxes.push_back(std::make_unique<InboxPort>(*port));
         port = inboxes.back().get();
       }
-      if (j == 0 && corrupt_at_s >= 0) {
-        corrupting =
-            std::make_unique<CorruptingPort>(*port, static_cast<std::uint64_t>(corrupt_at_s * 1e6));
+      if (j == 0 && o.corrupt_at_s >= 0) {
+        corrupting = std::make_unique<CorruptingPort>(
+            *port, static_cast<std::uint64_t>(o.corrupt_at_s * 1e6));
         port = corrupting.get();
       }
       nodes.push_back(std::make_unique<ServoNode>(params, *port));
@@ -165,15 +207,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bmds_servo_sim: %s\n", e.what());
     return 1;
   }
-  if (args.has("push")) {
-    const std::vector<double> p = args.numbers("push", 3);
-    const int joint = static_cast<int>(p[0]);
-    if (joint < 1 || joint > katana::kJoints) args.die("--push: joint must be 1..6");
-    if (!(p[1] >= 0 && p[1] <= 86400)) args.die("--push: time must be within 0..86400 s");
-    if (!(std::fabs(p[2]) <= 3.0)) args.die("--push: displacement must be within -3..3 rad");
+  if (!o.push.empty()) {
     // Dragged over 50 ms (a shove), not teleported: the controller rejects jumps.
+    const int joint = static_cast<int>(o.push[0]);
     nodes[joint - 1]->add_push(
-        ExternalPush{static_cast<std::uint64_t>(p[1] * 1e6), p[2], 0, 50000});
+        ExternalPush{static_cast<std::uint64_t>(o.push[1] * 1e6), o.push[2], 0, 50000});
   }
   if (!paced) std::fputs(try_realtime(70).warnings.c_str(), stderr);
   const SocketCanPort& rx_port = paced ? *bus : *ports[0];
@@ -181,12 +219,12 @@ int main(int argc, char** argv) {
                rx_port.receive_buffer_bytes(),
                rx_port.receive_buffer_forced() ? " (SO_RCVBUFFORCE)" : " (SO_RCVBUF)");
 
-  const auto end_us = static_cast<std::uint64_t>(duration_s * 1e6);
-  const auto silent_us = static_cast<std::uint64_t>(silent_after_s * 1e6);
+  const auto end_us = static_cast<std::uint64_t>(o.duration_s * 1e6);
+  const auto silent_us = static_cast<std::uint64_t>(o.silent_after_s * 1e6);
   if (paced)
-    run_paced(nodes, inboxes, *bus, static_cast<std::uint32_t>(period), end_us, silent_us);
+    run_paced(nodes, inboxes, *bus, static_cast<std::uint32_t>(o.period_us), end_us, silent_us);
   else
-    run_wall_clock(nodes, t0, tick, end_us, silent_us);
+    run_wall_clock(nodes, t0, o.tick_us, end_us, silent_us);
   for (int j = 0; j < katana::kJoints; ++j) {
     const ServoNode& n = *nodes[j];
     std::printf(

@@ -11,26 +11,36 @@
 #include "bmds/firmware_sim/candump_log.hpp"
 #include "bmds/firmware_sim/katana_arm.hpp"
 #include "bmds/firmware_sim/protocol.hpp"
-#include "cli_args.hpp"
+#include "tool_cli.hpp"
 
 using namespace bmds::fw;
 
-static const char kUsage[] =
-    "usage: bmds_trace_check --log FILE [--min-cycles N] [--expect-bad-checksums N]\n"
-    "  --expect-bad-checksums: exactly N frames fail their payload checksum (fault-injection\n"
-    "  traces); every other check still applies.\n";
-
 int main(int argc, char** argv) {
-  cli::Args args(argc, argv, {"log", "min-cycles", "expect-bad-checksums"}, kUsage);
-  const double allowed_bad = args.number("expect-bad-checksums", 0);
-  if (!args.has("log")) args.die("--log is required");
-  const std::string path = args.text("log", "");
+  CLI::App app{
+      "Decodes and checks a candump log of the bmds protocol. Exit 0 when the trace is "
+      "clean and has at least --min-cycles SYNC frames, 1 otherwise, 2 for bad "
+      "arguments or an unreadable file."};
+  std::string path;
+  long min_cycles = 1, allowed_bad = 0;
+  app.add_option("--log", path, "candump log (candump -L, or a virtual-bus trace)")->required();
+  app.add_option("--min-cycles", min_cycles, "SYNC frames the trace must hold at least")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--expect-bad-checksums", allowed_bad,
+                 "Exactly this many frames fail their payload checksum (fault-injection traces); "
+                 "every other check still applies")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli::exit_code(app, e);
+  }
   std::ifstream in(path);
   if (!in) {
     std::fprintf(stderr, "bmds_trace_check: %s: cannot open\n", path.c_str());
     return 2;
   }
-  const double min_cycles = args.number("min-cycles", 1);
   std::string line;
   long line_no = 0, sync = 0, command = 0, feedback[kMaxJoints + 1] = {}, heartbeat = 0, fault = 0,
        control = 0, errors = 0, bad = 0, bad_crc = 0, unparsable = 0, beyond = 0, other = 0,
@@ -108,7 +118,7 @@ int main(int argc, char** argv) {
         ++other;
         break;
     }
-    if (st == DecodeStatus::kBadChecksum && static_cast<double>(bad_crc) < allowed_bad) {
+    if (st == DecodeStatus::kBadChecksum && bad_crc < allowed_bad) {
       ++bad_crc;
       std::fprintf(stderr, "%s:%ld: bad checksum (expected): %s\n", path.c_str(), line_no,
                    line.c_str());
@@ -126,8 +136,7 @@ int main(int argc, char** argv) {
   std::printf("trace %s: undecodable %ld unparsable %ld commands-beyond-limits %ld sync-gaps %ld\n",
               path.c_str(), bad, unparsable, beyond, sync_gaps);
   const bool ok = bad == 0 && unparsable == 0 && beyond == 0 && sync_gaps == 0 &&
-                  static_cast<double>(bad_crc) == allowed_bad &&
-                  static_cast<double>(sync) >= min_cycles;
+                  bad_crc == allowed_bad && sync >= min_cycles;
   std::printf("trace %s: %s\n", path.c_str(), ok ? "OK" : "FAIL");
   return ok ? 0 : 1;
 }

@@ -1,0 +1,34 @@
+// What the firmware_sim programs add to CLI11 (the parser of the bmds tool): exit code 2 for
+// every usage error, and a check that numbers are finite (CLI11 itself reads "nan" and "inf").
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <string>
+
+namespace bmds::fw::cli {
+
+/// The exit code for a parse error: 0 after --help, 2 for a usage error. CLI11 prints the
+/// message (or the help text).
+inline int exit_code(const CLI::App& app, const CLI::ParseError& error) {
+  return app.exit(error) == 0 ? 0 : 2;
+}
+
+/// Refuses a value (or an item of a list) that is not a finite number.
+inline CLI::Validator finite() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value))
+          return "not a finite number: '" + text + "'";
+        return std::string();
+      },
+      "FINITE");
+}
+
+/// A usage error found after parsing (a value out of range, options that contradict).
+[[noreturn]] inline void refuse(const std::string& option, const std::string& problem) {
+  throw CLI::ValidationError(option, problem);
+}
+
+}  // namespace bmds::fw::cli
