@@ -8,9 +8,7 @@ add_library(bmds_firmware_sim STATIC
   src/servo_node.cpp
   src/katana_arm.cpp
   src/hoap3_arm.cpp
-  src/hoap3_setup.cpp
   src/hoap3_drawing.cpp
-  src/katana_setup.cpp
   src/katana_task.cpp
   src/socketcan_port.cpp
   src/bus_paced.cpp

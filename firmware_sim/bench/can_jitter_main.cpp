@@ -53,9 +53,9 @@ int main(int argc, char** argv) {
   for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = target[j];
   field.gain_per_s = 1.0;
   ServoParams servos[katana::kJoints];
-  for (int j = 0; j < katana::kJoints; ++j) servos[j] = katana::servo_params(j + 1, start[j]);
+  for (int j = 0; j < katana::kJoints; ++j) servos[j] = servo_params(katana::kArm, j + 1, start[j]);
   VirtualRig<katana::kJoints, LinearAttractorField<katana::kJoints>> rig(
-      RigOptions{}, servos, katana::controller_config(period_us), field);
+      RigOptions{}, servos, controller_config(katana::kArm, period_us), field);
 
   const RealtimeSetup rt = try_realtime(80);
   std::fputs(rt.warnings.c_str(), stderr);

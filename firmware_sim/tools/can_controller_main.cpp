@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
 
   Controller controller;
   ControllerConfig<katana::kJoints> config =
-      katana::controller_config(static_cast<std::uint32_t>(period));
+      controller_config(katana::kArm, static_cast<std::uint32_t>(period));
   config.feedback_timeout_us = static_cast<std::uint32_t>(o.feedback_timeout_ms * 1000);
   config.startup_timeout_us = 3000000;
   const auto end_us = static_cast<std::uint64_t>(o.duration_s * 1e6);

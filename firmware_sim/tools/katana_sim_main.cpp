@@ -146,12 +146,12 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
                   katana::PlotData* plot, int run_index) {
   ServoParams servos[katana::kJoints];
   for (int j = 0; j < katana::kJoints; ++j)
-    servos[j] = katana::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
+    servos[j] = servo_params(katana::kArm, j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
   options.seed = o.seed;
   const double duration_s = o.duration_s;
   options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
-  VirtualRig<katana::kJoints, Field> rig(options, servos, katana::controller_config(), field);
+  VirtualRig<katana::kJoints, Field> rig(options, servos, controller_config(katana::kArm), field);
   if (!o.push.empty()) {
     const int joint = static_cast<int>(o.push[0]);
     rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(o.push[1] * 1e6), o.push[2], 0,

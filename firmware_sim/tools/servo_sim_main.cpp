@@ -189,7 +189,7 @@ int main(int argc, char** argv) {
     for (int j = 0; j < katana::kJoints; ++j) {
       ports.push_back(std::make_unique<SocketCanPort>(iface, t0));
       ports.back()->set_filters(ids, masks, paced ? 0 : 3);  // paced: receives through `bus`
-      ServoParams params = katana::servo_params(j + 1, o.start[j]);
+      ServoParams params = servo_params(katana::kArm, j + 1, o.start[j]);
       params.watchdog_timeout_us = static_cast<std::uint32_t>(o.watchdog_ms * 1000);
       CanPort* port = ports.back().get();
       if (paced) {

@@ -28,12 +28,12 @@ std::unique_ptr<VirtualRig<katana::kJoints, F>> make_rig(const F& field, std::ui
                                                          std::size_t trace_capacity = 0,
                                                          const double* start = kStart) {
   ServoParams servos[katana::kJoints];
-  for (int j = 0; j < katana::kJoints; ++j) servos[j] = katana::servo_params(j + 1, start[j]);
+  for (int j = 0; j < katana::kJoints; ++j) servos[j] = servo_params(katana::kArm, j + 1, start[j]);
   RigOptions options;
   options.seed = seed;
   options.trace_capacity = trace_capacity;
   return std::make_unique<VirtualRig<katana::kJoints, F>>(options, servos,
-                                                          katana::controller_config(), field);
+                                                          controller_config(katana::kArm), field);
 }
 
 template <typename R>

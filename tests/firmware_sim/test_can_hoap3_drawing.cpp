@@ -35,10 +35,10 @@ template <typename Field>
 Run run_from(const Field& field, const Joints& start, const hoap3::DrawingTask& task) {
   ServoParams servos[hoap3::kJoints];
   for (int j = 0; j < hoap3::kJoints; ++j)
-    servos[j] = hoap3::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
+    servos[j] = servo_params(hoap3::kArm, j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
-  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, Field>>(options, servos,
-                                                                 hoap3::controller_config(), field);
+  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, Field>>(
+      options, servos, controller_config(hoap3::kArm), field);
   Run r;
   rig->run_until(kDurationUs, [&](std::uint64_t t) {
     if (t % 10000 != 0) return;  // sample every 10 ms

@@ -1,20 +1,20 @@
-// Servo and controller parameters of the simulated Hoap-3-like arm (hoap3_arm.hpp): four joint
-// nodes on the same bus protocol as the Katana-like arm, smaller servos.
+// The simulated Hoap-3-like arm (hoap3_arm.hpp) as an ArmDescription: four joint nodes on the
+// same bus protocol as the Katana-like arm, smaller servos.
 #pragma once
 
+#include "bmds/firmware_sim/arm_setup.hpp"
 #include "bmds/firmware_sim/hoap3_arm.hpp"
-#include "bmds/firmware_sim/joint_controller.hpp"
-#include "bmds/firmware_sim/servo_node.hpp"
 
 namespace bmds::fw::hoap3 {
 
+// Joint-side inertia and torque limits of small humanoid servos.
+inline constexpr double kInertiaKgm2[kJoints] = {0.02, 0.015, 0.004, 0.006};
+inline constexpr double kTorqueLimitNm[kJoints] = {3.0, 3.0, 1.0, 1.5};
 inline constexpr double kVelocityLimitRadS[kJoints] = {1.5, 1.5, 2.0, 2.0};
 inline constexpr double kStopDecelerationRadS2[kJoints] = {4.0, 4.0, 6.0, 6.0};
 
-/// Servo node `node` (1..4) starting at `initial_angle_rad`. Real-time safe: yes.
-ServoParams servo_params(int node, double initial_angle_rad) noexcept;
-
-/// The controller's limits for this arm at `period_us`. Real-time safe: yes.
-ControllerConfig<kJoints> controller_config(std::uint32_t period_us = 1000) noexcept;
+inline constexpr ArmDescription<kJoints> kArm{kInertiaKgm2,       kTorqueLimitNm,
+                                              kMinAngleRad,       kMaxAngleRad,
+                                              kVelocityLimitRadS, kStopDecelerationRadS2};
 
 }  // namespace bmds::fw::hoap3

@@ -1,17 +1,18 @@
-// Servo and controller parameters of the simulated Katana-like arm (katana_arm.hpp), shared by
-// the tests, the virtual-bus scenario and the SocketCAN programs.
+// The simulated Katana-like arm (katana_arm.hpp) as an ArmDescription: its servos and its
+// controller's limits, shared by the tests, the virtual-bus scenario and the SocketCAN programs.
 #pragma once
 
-#include "bmds/firmware_sim/joint_controller.hpp"
+#include "bmds/firmware_sim/arm_setup.hpp"
 #include "bmds/firmware_sim/katana_arm.hpp"
-#include "bmds/firmware_sim/servo_node.hpp"
 
 namespace bmds::fw::katana {
 
-/// Servo node `node` (1..6) starting at `initial_angle_rad`. Real-time safe: yes.
-ServoParams servo_params(int node, double initial_angle_rad) noexcept;
+// Joint-side inertia and torque limits shrink towards the wrist.
+inline constexpr double kInertiaKgm2[kJoints] = {0.08, 0.10, 0.05, 0.02, 0.01, 0.005};
+inline constexpr double kTorqueLimitNm[kJoints] = {12.0, 15.0, 8.0, 4.0, 2.0, 1.0};
 
-/// The controller's limits for this arm at `period_us`. Real-time safe: yes.
-ControllerConfig<kJoints> controller_config(std::uint32_t period_us = 1000) noexcept;
+inline constexpr ArmDescription<kJoints> kArm{kInertiaKgm2,       kTorqueLimitNm,
+                                              kMinAngleRad,       kMaxAngleRad,
+                                              kVelocityLimitRadS, kStopDecelerationRadS2};
 
 }  // namespace bmds::fw::katana
