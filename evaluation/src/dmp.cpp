@@ -102,9 +102,8 @@ Eigen::VectorXd Dmp::velocity_of(const State& s, const Eigen::VectorXd& y0) cons
   return ydot;
 }
 
-void Dmp::step(State& s, const Eigen::VectorXd& y0, double h) const {
+void Dmp::step(State& s, const Eigen::VectorXd& ydot, double h) const {
   const double alpha = options_.alpha, beta = alpha / 4.0;
-  const Eigen::VectorXd ydot = velocity_of(s, y0);
   const Eigen::VectorXd zdot = alpha * (beta * (goal_ - s.y) - s.z) / tau_s_;
   const double vdot = alpha * (beta * (1.0 - s.x) - s.v) / tau_s_;
   const double xdot = s.v / tau_s_;
@@ -117,46 +116,15 @@ void Dmp::step(State& s, const Eigen::VectorXd& y0, double h) const {
 Trajectory Dmp::rollout(const Eigen::VectorXd& start, const RolloutOptions& options) const {
   const int d = dim();
   if (start.size() != d) throw std::invalid_argument("DMP: roll-out start dimension mismatch");
-  const long max_steps = static_cast<long>(std::ceil(options.time_limit_s / options.dt_s));
+  RolloutTracker tracker(start, options, false);
   State s{start, Eigen::VectorXd::Zero(d)};
-  std::vector<Eigen::VectorXd> kept{s.y};
-  Trajectory out;
-  out.end = RolloutEnd::kTimeLimit;
-  long n_steps = 0, entered = -1;
-  for (;;) {
-    const double dist = (s.y - options.target).norm();
-    if (!std::isfinite(dist)) {
-      out.end = RolloutEnd::kNonFinite;
-      break;
-    }
-    // Still moving fast counts as passing through, not as converged.
-    if (dist <= options.tolerance) {
-      if (entered < 0) entered = n_steps;
-      if (n_steps - entered >= options.settle_steps) {
-        out.end = RolloutEnd::kConverged;
-        break;
-      }
-    } else {
-      entered = -1;
-    }
-    if (dist > options.divergence_radius) {
-      out.end = RolloutEnd::kDiverged;
-      break;
-    }
-    if (n_steps >= max_steps) break;
-    step(s, start, options.dt_s);
-    ++n_steps;
-    if (n_steps % options.record_every == 0) kept.push_back(s.y);
+  Eigen::VectorXd ydot = velocity_of(s, start);
+  while (!tracker.ends(s.y, ydot)) {
+    step(s, ydot, options.dt_s);
+    ydot = velocity_of(s, start);
+    tracker.stepped(s.y);
   }
-  if (n_steps % options.record_every != 0) kept.push_back(s.y);
-  out.pos.resize(d, static_cast<Eigen::Index>(kept.size()));
-  for (size_t i = 0; i < kept.size(); ++i) out.pos.col(static_cast<Eigen::Index>(i)) = kept[i];
-  out.dt_s = options.dt_s * options.record_every;
-  out.duration_s =
-      static_cast<double>(out.end == RolloutEnd::kConverged ? entered : n_steps) * options.dt_s;
-  out.final_state = s.y;
-  out.final_velocity = velocity_of(s, start);
-  return out;
+  return tracker.finish(s.y, ydot);
 }
 
 Eigen::MatrixXd Dmp::predict_along(const trainer::Demonstration& demo) const {
@@ -171,7 +139,7 @@ Eigen::MatrixXd Dmp::predict_along(const trainer::Demonstration& demo) const {
     // Sub-steps of at most 1 ms between the demo's time stamps.
     const double span = demo.time[t + 1] - demo.time[t];
     const int sub = std::max(1, static_cast<int>(std::ceil(span / 1e-3)));
-    for (int k = 0; k < sub; ++k) step(s, y0, span / sub);
+    for (int k = 0; k < sub; ++k) step(s, velocity_of(s, y0), span / sub);
   }
   return out;
 }

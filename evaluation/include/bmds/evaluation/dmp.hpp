@@ -46,13 +46,14 @@ class Dmp final : public MotionModel {
   double tau_s() const { return tau_s_; }
 
  private:
-  /// The state of one DMP run (all dimensions) and its Euler step of length h [s].
+  /// The state of one DMP run (all dimensions) and its Euler step of length h [s], given
+  /// y' = velocity_of(s, y0) there.
   struct State {
     Eigen::VectorXd y, z;
     double x = 0.0, v = 0.0;  ///< canonical x~, v~
   };
   Eigen::VectorXd velocity_of(const State& s, const Eigen::VectorXd& y0) const;
-  void step(State& s, const Eigen::VectorXd& y0, double h) const;
+  void step(State& s, const Eigen::VectorXd& ydot, double h) const;
 
   DmpOptions options_;
   Eigen::VectorXd goal_;

@@ -39,6 +39,35 @@ struct Trajectory {
   Eigen::VectorXd final_velocity;  ///< f at the final state
 };
 
+/// The one termination rule and recording of every roll-out (the Euler integration of f below
+/// and the DMP's own integration). Before each step ends() is given the state and its velocity;
+/// after the step stepped() records the new state; finish() returns the trajectory.
+class RolloutTracker {
+ public:
+  /// `autonomous`: the model is a dynamical system of position alone (stalling applies).
+  RolloutTracker(const Eigen::VectorXd& start, const RolloutOptions& options, bool autonomous);
+
+  /// Whether the roll-out ends at state x with velocity v, checked in this order: a non-finite
+  /// distance or velocity (kNonFinite); within `tolerance` of the target for `settle_steps`
+  /// further steps (kConverged; the end time is the entry); farther than `divergence_radius`
+  /// (kDiverged); outside the tolerance ball and slower than `stall_speed` (kStalled, for an
+  /// autonomous model only: a DMP starts at rest by construction); `time_limit_s` reached.
+  bool ends(const Eigen::VectorXd& x, const Eigen::VectorXd& v);
+  /// Records the state after one more step.
+  void stepped(const Eigen::VectorXd& x);
+  /// The trajectory that ended at x with velocity v.
+  Trajectory finish(const Eigen::VectorXd& x, const Eigen::VectorXd& v);
+
+ private:
+  const RolloutOptions& options_;
+  bool autonomous_;
+  long max_steps_ = 0;
+  long step_ = 0;
+  long entered_ = -1;  ///< step at which the state entered the tolerance ball (settling)
+  RolloutEnd end_ = RolloutEnd::kTimeLimit;
+  std::vector<Eigen::VectorXd> kept_;
+};
+
 /// A learned motion model. velocity() is the dynamical system xi_dot = f(xi); models whose
 /// state is more than the position (DMP: phase and velocity) are not autonomous and override
 /// rollout() and predict_along() instead.
