@@ -9,10 +9,10 @@
 #include <memory>
 #include <vector>
 
-#include "bmds/firmware_sim/deterministic_rng.hpp"
 #include "bmds/firmware_sim/hoap3_drawing.hpp"
 #include "bmds/firmware_sim/hoap3_setup.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
+#include "bmds/runtime/random.hpp"
 #include "trained_model.hpp"
 
 using namespace bmds::fw;
@@ -35,10 +35,10 @@ template <typename Field>
 Run run_from(const Field& field, const Joints& start, const hoap3::DrawingTask& task) {
   ServoParams servos[hoap3::kJoints];
   for (int j = 0; j < hoap3::kJoints; ++j)
-    servos[j] = hoap3::servo_params(j + 1, start[static_cast<std::size_t>(j)]);
+    servos[j] = servo_params(hoap3::kArm, j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
-  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, Field>>(options, servos,
-                                                                 hoap3::controller_config(), field);
+  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, Field>>(
+      options, servos, controller_config(hoap3::kArm), field);
   Run r;
   rig->run_until(kDurationUs, [&](std::uint64_t t) {
     if (t % 10000 != 0) return;  // sample every 10 ms
@@ -119,7 +119,7 @@ TEST_CASE("Hoap-3 drawing: the trained model keeps the pen in the area and ends 
   // the paper (at least 5 mm inside the area).
   std::vector<Joints> starts;
   for (const auto& d : demos) starts.push_back(d.q_rad.front());
-  DeterministicRng rng(start_seed);
+  bmds::Random<bmds::SplitMix64> rng(start_seed);
   int drawn = 0;
   while (static_cast<int>(starts.size()) < kDemoCount + 20) {
     Joints q = starts[static_cast<std::size_t>(drawn++ % kDemoCount)];
