@@ -58,6 +58,8 @@ bmds_add_runtime_test(test_equivalence SOURCES test_equivalence.cpp
 bmds_add_runtime_test(test_codegen SOURCES test_codegen.cpp LIBS bmds::codegen bmds_test_fixtures)
 bmds_add_runtime_test(test_runtime_properties SOURCES test_runtime_properties.cpp
   LIBS bmds::runtime bmds::model bmds::deterministic)
+bmds_add_runtime_test(test_runtime_extremes SOURCES test_runtime_extremes.cpp
+  LIBS bmds::runtime bmds::deterministic)
 bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp support/allocation_counter.cpp
   LIBS bmds::runtime bmds::model)
 

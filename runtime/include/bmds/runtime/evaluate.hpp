@@ -28,6 +28,7 @@ enum class Status : unsigned char {
   kOk = 0,
   kNonFiniteState = 1,    ///< the state had a NaN or an infinity
   kTooManyGaussians = 2,  ///< the view's K exceeds its MaxK (a malformed view)
+  kNonFiniteResult = 3,   ///< the state was finite, f overflowed (a state far beyond the model)
 };
 
 /// Velocity plus where it came from.
@@ -61,6 +62,20 @@ inline Scalar log_count_bound(int count) noexcept {
   int bits = 0;
   while (bits < 30 && (1 << bits) < count) ++bits;
   return static_cast<Scalar>(bits) * Scalar(0.6931471805599453) + Scalar(1e-3);
+}
+
+/// A finite velocity, or kNonFiniteResult with a zero velocity: states so far out that A^k xi
+/// overflows never reach the caller as inf/NaN. Real-time safe.
+template <typename Scalar, int Dim>
+inline Evaluation<Scalar, Dim> finite_or_refused(Evaluation<Scalar, Dim> result) noexcept {
+  for (int i = 0; i < static_cast<int>(result.velocity.size()); ++i) {
+    if (!is_finite(result.velocity[i])) {
+      result.velocity.setZero();
+      result.status = Status::kNonFiniteResult;
+      return result;
+    }
+  }
+  return result;
 }
 
 /// out = A^k x (+ B^k when with_bias). Real-time safe.
@@ -230,12 +245,13 @@ inline Evaluation<typename View::Scalar, View::Dim> evaluate_centred(
   }
   Scalar log_n[View::MaxK];
   for (int k = 0; k < model.num_gaussians; ++k) log_n[k] = log_density(model, k, x);
-  return evaluate_with_log_densities(model, x, log_n);
+  return detail::finite_or_refused(evaluate_with_log_densities(model, x, log_n));
 }
 
 /// xi_dot = f(xi) of Eq. 10 for a state in the original coordinates. Exactly at the target the
 /// velocity is exactly 0 (G^1 makes the blend vanish there; rounding would leave ~1e-17).
-/// A NaN/Inf state gives Status::kNonFiniteState and a zero velocity. Real-time safe.
+/// A NaN/Inf state gives Status::kNonFiniteState, a finite state whose f overflows
+/// Status::kNonFiniteResult, both with a zero velocity. Real-time safe.
 template <typename View>
 inline Evaluation<typename View::Scalar, View::Dim> evaluate(
     const View& model, const StateVector<typename View::Scalar, View::Dim>& xi) noexcept {
@@ -288,7 +304,7 @@ inline Evaluation<typename View::Scalar, View::Dim> evaluate_gmr(
   result.in_domain = true;
   if (!(log_max > -std::numeric_limits<Scalar>::infinity())) {  // every density underflowed
     detail::affine(model, 0, x, false, result.velocity.data());
-    return result;
+    return detail::finite_or_refused(result);
   }
   Scalar sum = 0;
   for (int k = 0; k < model.num_gaussians; ++k) {
@@ -301,7 +317,7 @@ inline Evaluation<typename View::Scalar, View::Dim> evaluate_gmr(
     const Scalar h = log_n[k] / sum;
     for (int i = 0; i < d; ++i) result.velocity[i] += h * f_k[i];
   }
-  return result;
+  return detail::finite_or_refused(result);
 }
 
 }  // namespace bmds

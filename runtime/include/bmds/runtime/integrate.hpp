@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "bmds/runtime/evaluate.hpp"
 
@@ -23,8 +24,8 @@ struct IntegrationStep {
 
 namespace detail {
 
-/// Scales v in place so that |v| <= max_speed; true when it had to. Overflow-safe for any
-/// finite v (the norm is taken of v / max|v_i|).
+/// Scales v in place so that |v| <= max_speed (up to rounding: a few ulps); true when it had
+/// to. Overflow-safe for any finite v (the norm is taken of v / max|v_i|).
 template <typename Scalar, int Dim>
 inline bool limit_speed(StateVector<Scalar, Dim>& v, Scalar max_speed) noexcept {
   const int d = static_cast<int>(v.size());
@@ -39,10 +40,18 @@ inline bool limit_speed(StateVector<Scalar, Dim>& v, Scalar max_speed) noexcept 
     const Scalar u = v[i] / largest;
     sum += u * u;
   }
-  const Scalar norm = largest * std::sqrt(sum);  // sqrt is correctly rounded on IEEE targets
+  const Scalar root = std::sqrt(sum);  // sqrt is correctly rounded on IEEE targets
+  const Scalar norm = largest * root;
   if (!(norm > max_speed)) return false;
   const Scalar scale = max_speed / norm;
-  for (int i = 0; i < d; ++i) v[i] *= scale;
+  if (is_finite(norm) && scale >= std::numeric_limits<Scalar>::min()) {
+    for (int i = 0; i < d; ++i) v[i] *= scale;
+    return true;
+  }
+  // |v| beyond the largest finite value, or a scale so small that it would lose bits as a
+  // subnormal: scale the normalized v / max|v_i| instead.
+  const Scalar unit_scale = max_speed / root;
+  for (int i = 0; i < d; ++i) v[i] = (v[i] / largest) * unit_scale;
   return true;
 }
 
@@ -50,7 +59,8 @@ inline bool limit_speed(StateVector<Scalar, Dim>& v, Scalar max_speed) noexcept 
 
 /// xi_next = xi + dt_s f(xi) with f of Eq. 10 (explicit Euler), the velocity first limited to
 /// |f| <= max_speed_per_s (state units per second) when max_speed_per_s > 0; pass 0 for no
-/// limit. A non-finite state or a non-finite/negative dt_s gives status kNonFiniteState, a zero
+/// limit. A non-finite state, a non-finite/negative dt_s or a NaN max_speed_per_s gives status
+/// kNonFiniteState; a next state that overflows gives kNonFiniteResult; both with a zero
 /// velocity and next = xi. Real-time safe: yes.
 template <typename View>
 inline IntegrationStep<typename View::Scalar, View::Dim> integrate_step(
@@ -61,7 +71,7 @@ inline IntegrationStep<typename View::Scalar, View::Dim> integrate_step(
   step.evaluation = evaluate(model, xi);
   step.next = xi;
   if (step.evaluation.status != Status::kOk) return step;
-  if (!detail::is_finite(dt_s) || dt_s < Scalar(0)) {
+  if (!detail::is_finite(dt_s) || dt_s < Scalar(0) || max_speed_per_s != max_speed_per_s) {
     step.evaluation.status = Status::kNonFiniteState;
     step.evaluation.velocity.setZero();
     return step;
@@ -70,7 +80,16 @@ inline IntegrationStep<typename View::Scalar, View::Dim> integrate_step(
     step.speed_limited = detail::limit_speed(step.evaluation.velocity, max_speed_per_s);
   }
   const int d = static_cast<int>(xi.size());
-  for (int i = 0; i < d; ++i) step.next[i] = xi[i] + dt_s * step.evaluation.velocity[i];
+  for (int i = 0; i < d; ++i) {
+    step.next[i] = xi[i] + dt_s * step.evaluation.velocity[i];
+    if (!detail::is_finite(step.next[i])) {
+      step.next = xi;
+      step.evaluation.velocity.setZero();
+      step.evaluation.status = Status::kNonFiniteResult;
+      step.speed_limited = false;
+      return step;
+    }
+  }
   return step;
 }
 

@@ -16,6 +16,7 @@ enum class StepStatus : unsigned char {
   kNonFiniteState = 2,     ///< the measured state had a NaN/Inf: previous setpoint held
   kTimeWentBackwards = 3,  ///< now_us earlier than the previous step: previous setpoint held
   kModelError = 4,         ///< the evaluator refused the model (malformed view)
+  kNonFiniteResult = 5,    ///< f or the setpoint overflowed (a state far beyond the model)
 };
 
 /// Configuration of a Stepper; set once, before the loop.
@@ -85,7 +86,9 @@ class Stepper {
     const auto step = integrate_step(*model_, measured, dt_s, config_.max_speed_per_s);
     if (step.evaluation.status != Status::kOk) {
       out.status = step.evaluation.status == Status::kNonFiniteState ? StepStatus::kNonFiniteState
-                                                                     : StepStatus::kModelError;
+                   : step.evaluation.status == Status::kNonFiniteResult
+                       ? StepStatus::kNonFiniteResult
+                       : StepStatus::kModelError;
       ++rejected_steps_;
       return out;
     }
