@@ -10,6 +10,8 @@ add_library(bmds_model STATIC
   src/atomic_write.cpp
   src/model_file.cpp
   src/packed_model.cpp
+  src/printable.cpp
+  src/read_file.cpp
   src/sha256.cpp
   src/validate_model.cpp
 )

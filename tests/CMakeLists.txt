@@ -24,6 +24,11 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
   LIBS bmds::trainer PkgConfig::MATIO)
 
+# Hostile .mat files: written byte by byte (support/mat5_writer.hpp) and by libmatio.
+find_package(ZLIB REQUIRED)
+bmds_add_test(test_hostile_mat SOURCES test_hostile_mat.cpp LIBS bmds::trainer PkgConfig::MATIO ZLIB::ZLIB)
+target_include_directories(test_hostile_mat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
 bmds_add_test(test_trainer_steps SOURCES test_trainer_steps.cpp LIBS bmds::trainer)
 bmds_add_test(test_train_example SOURCES test_train_example.cpp LIBS bmds::trainer)
 target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -63,10 +68,11 @@ bmds_add_runtime_test(test_runtime_extremes SOURCES test_runtime_extremes.cpp
 bmds_add_runtime_test(test_no_allocation SOURCES test_no_allocation.cpp support/allocation_counter.cpp
   LIBS bmds::runtime bmds::model)
 
-# The code generator links the model library, never the trainer or libmatio. A program linking
-# bmds::codegen alone must not need libmatio; --no-as-needed records every library of its link
-# line, used or not. The controls must be caught: the same program linking the trainer as well,
-# and the `bmds` tool (which reads .mat files).
+# The code generator links the model library, never the trainer: a program linking
+# bmds::codegen alone must not need zlib, which only the trainer's .mat reader links;
+# --no-as-needed records every library of its link line, used or not. The controls must be
+# caught: the same program linking the trainer as well, and the `bmds` tool. No program of
+# ours needs libmatio any more (only the tests that write .mat files with it).
 find_program(BMDS_READELF NAMES readelf REQUIRED)
 add_executable(codegen_link_probe codegen_link_probe.cpp)
 target_link_libraries(codegen_link_probe PRIVATE bmds::codegen bmds::warnings)
@@ -77,15 +83,19 @@ set(_needed ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_needed_libraries.cmake)
 foreach(_probe codegen_link_probe codegen_link_probe_with_trainer)
   target_link_options(${_probe} PRIVATE -Wl,--no-as-needed)
 endforeach()
-add_test(NAME codegen_links_no_matio COMMAND ${CMAKE_COMMAND} -DREADELF=${BMDS_READELF}
-  -DBINARY=$<TARGET_FILE:codegen_link_probe> -DLIBRARY=^libmatio -DEXPECT=absent -P ${_needed})
-add_test(NAME codegen_links_no_matio_control_trainer COMMAND ${CMAKE_COMMAND}
+add_test(NAME codegen_links_no_trainer COMMAND ${CMAKE_COMMAND} -DREADELF=${BMDS_READELF}
+  -DBINARY=$<TARGET_FILE:codegen_link_probe> -DLIBRARY=^libz[.] -DEXPECT=absent -P ${_needed})
+add_test(NAME codegen_links_no_trainer_control_trainer COMMAND ${CMAKE_COMMAND}
   -DREADELF=${BMDS_READELF} -DBINARY=$<TARGET_FILE:codegen_link_probe_with_trainer>
-  -DLIBRARY=^libmatio -DEXPECT=present -P ${_needed})
+  -DLIBRARY=^libz[.] -DEXPECT=present -P ${_needed})
 if(TARGET bmds)
-  add_test(NAME codegen_links_no_matio_control_bmds COMMAND ${CMAKE_COMMAND}
-    -DREADELF=${BMDS_READELF} -DBINARY=$<TARGET_FILE:bmds> -DLIBRARY=^libmatio -DEXPECT=present
+  add_test(NAME codegen_links_no_trainer_control_bmds COMMAND ${CMAKE_COMMAND}
+    -DREADELF=${BMDS_READELF} -DBINARY=$<TARGET_FILE:bmds> -DLIBRARY=^libz[.] -DEXPECT=present
     -P ${_needed})
+  add_test(NAME bmds_links_no_matio COMMAND ${CMAKE_COMMAND} -DREADELF=${BMDS_READELF}
+    -DBINARY=$<TARGET_FILE:bmds> -DLIBRARY=^libmatio -DEXPECT=absent -P ${_needed})
+  add_test(NAME bmds_links_no_matio_control COMMAND ${CMAKE_COMMAND} -DREADELF=${BMDS_READELF}
+    -DBINARY=$<TARGET_FILE:test_hostile_mat> -DLIBRARY=^libmatio -DEXPECT=present -P ${_needed})
 endif()
 
 # Plain executables (no Catch2: it needs exceptions) for the real-time build variants.
@@ -137,6 +147,13 @@ if(TARGET bmds)
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
     -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double
     "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
+  # The tool against hostile input, as a user runs it (memory and CPU time bounded).
+  bmds_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS ZLIB::ZLIB)
+  target_include_directories(test_hostile_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_hostile_cli PRIVATE BMDS_EXECUTABLE="$<TARGET_FILE:bmds>"
+                                                      BMDS_TEST_DATA_DIR="${BMDS_TEST_DATA_DIR}")
+  add_dependencies(test_hostile_cli bmds)
+
   add_test(NAME codegen_cli_refuses_bad_name COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
     -DOUT=${_out}/badname.hpp -DNAME=namespace -DSCALAR=double

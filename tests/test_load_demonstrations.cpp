@@ -305,7 +305,7 @@ TEST_CASE("load_mat: wrong shapes, types and sizes") {
   const std::string t_order =
       one("torder.mat", {{"pos", mat_double(pos)}, {"t", mat_double(row_time(6, -0.1))}});
   require_input_error([&] { bmds::trainer::load_mat(t_order); }, t_order, 0, "demos{2}.t",
-                      "not strictly increasing at sample 2");
+                      "at sample 2: time not strictly increasing");
   const std::string int_pos = one("int.mat", {{"pos", mat_int32(pos)}, {"dt", mat_scalar(0.1)}});
   require_input_error([&] { bmds::trainer::load_mat(int_pos); }, int_pos, 0, "demos{2}.pos",
                       "class int32");
@@ -630,11 +630,11 @@ TEST_CASE("check_demonstrations checks demonstrations built in code") {
       [&] {
         bmds::trainer::check_demonstrations({demo, nan}, LoadOptions{});
       },
-      "made in code", 0, "", "non-finite position");
+      "made in code", 0, "", "position at row 1, sample 2: NaN");
   Demonstration backwards = demo;
   backwards.time[2] = backwards.time[1];
   require_input_error([&] { bmds::trainer::check_demonstrations({backwards}, LoadOptions{}); },
-                      "made in code", 0, "", "not strictly increasing at sample 3");
+                      "made in code", 0, "", "sample 3: time not strictly increasing");
   require_input_error([&] { bmds::trainer::check_demonstrations({}, LoadOptions{}); }, "input", 0,
                       "", "no demonstrations");
 }

@@ -1,6 +1,5 @@
 # Offline trainer: may allocate and throw. Everything here is linked into the `bmds` tool.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(ZLIB REQUIRED)
 
 add_library(bmds_trainer STATIC
   src/accuracy.cpp
@@ -12,7 +11,9 @@ add_library(bmds_trainer STATIC
   src/load_csv.cpp
   src/load_demonstrations.cpp
   src/load_mat.cpp
+  src/mat5.cpp
   src/mixture.cpp
+  src/parameters.cpp
   src/patterns.cpp
   src/preprocess.cpp
   src/stability.cpp
@@ -27,5 +28,5 @@ target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 # same arithmetic as the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
   PUBLIC bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
-  PRIVATE bmds::warnings PkgConfig::MATIO)
+  PRIVATE bmds::warnings ZLIB::ZLIB)
 target_compile_features(bmds_trainer PUBLIC cxx_std_17)

@@ -44,6 +44,10 @@ int run_benchmark(const BenchmarkArgs& args) {
   o.default_k = args.default_k;
   o.plots = !args.no_plots;
   o.seed = args.seed;
+  std::error_code ec;
+  if (std::filesystem::equivalent(args.out_dir, dir, ec)) {
+    throw model::InputError(args.out_dir, 0, "-o", "is the LASA folder: it would be written into");
+  }
   std::filesystem::create_directories(args.out_dir);
   const evaluation::BenchmarkResult result = evaluation::run_benchmark(o);
   const std::filesystem::path out(args.out_dir);
@@ -71,6 +75,7 @@ void add_benchmark_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--shapes", args->shapes, "only these shapes (file stems)");
   cmd->add_option("--methods", args->methods, "methods to run")->capture_default_str();
   cmd->add_option("--default-k", args->default_k, "GMR-EM's K when BM is not run or fails")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   cmd->add_flag("--no-plots", args->no_plots, "skip the gnuplot figures");
   cmd->add_option("--seed", args->seed, "seed of EM, LWPR shuffling, perturbed starts")

@@ -35,6 +35,7 @@ std::string read_bytes(const std::string& path) {
 }
 
 int run_codegen(const CodegenArgs& args) {
+  model::check_output_path(args.output_path, {args.model_path});
   const std::string bytes = read_bytes(args.model_path);
   const model::ModelFile model = model::read_model_file(args.model_path);
   model::ValidationOptions validation;
@@ -98,7 +99,7 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   cmd->add_option("--check-samples", args->check_samples,
                   "Sampled points per Gaussian for conditions (b) and (c); 0 skips them")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_flag("--strict", args->strict,
                 "Refuse the model when the sampled checks of (b) or (c) find a violation too "

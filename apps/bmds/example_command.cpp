@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "bmds/model/atomic_write.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
 #include "commands.hpp"
 
@@ -25,6 +26,7 @@ int run_example(const ExampleOptions& options) {
   if (std::filesystem::is_directory(path, ec)) {
     path = (std::filesystem::path(path) / "example.csv").string();
   }
+  model::check_output_path(path, {});
   const trainer::Demonstrations demos =
       trainer::make_example_demonstrations(options.seed, options.demos);
   trainer::write_demonstrations_csv(demos, path);

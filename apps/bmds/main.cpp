@@ -2,6 +2,10 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
+
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/printable.hpp"
 
 #include "commands.hpp"
 
@@ -17,10 +21,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  // Bad input and usage are InputErrors (file, line, field, value). Anything else is a bug:
+  // said so, never passed off as a message about the input.
   try {
     return commands.run();
-  } catch (const std::exception& e) {
+  } catch (const bmds::model::InputError& e) {
     std::cerr << "bmds: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "bmds: error: out of memory (inputs within the limits of "
+                 "docs/input-formats.md should not need this much: please report the command)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bmds: internal error (please report the command): "
+              << bmds::model::printable(e.what(), 200) << "\n";
     return 2;
   }
 }

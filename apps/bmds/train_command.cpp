@@ -1,12 +1,13 @@
 // `bmds train INPUT... -o model.json`: Algorithm 1 on demonstrations from .mat/.csv files.
-#include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <iterator>
 
+#include "bmds/model/atomic_write.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
+#include "bmds/model/read_file.hpp"
 #include "bmds/model/sha256.hpp"
+#include "bmds/trainer/input_limits.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "bmds/trainer/train.hpp"
 #include "commands.hpp"
@@ -22,6 +23,9 @@ struct TrainOptions {
   double dt = 0.0;
   double e_max = 0.0;
   double b_core = 0.0;
+  const CLI::Option* dt_given = nullptr;  ///< options without a default: set only when given
+  const CLI::Option* e_max_given = nullptr;
+  const CLI::Option* b_core_given = nullptr;
   bool retry_changed = false;
   bool never_retry = false;
   std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all
@@ -31,6 +35,11 @@ struct TrainOptions {
 // Keeps the demos listed (1-based, in the order of the input files); empty keeps all.
 trainer::Demonstrations select_demos(trainer::Demonstrations all, const std::vector<int>& picks) {
   if (picks.empty()) return all;
+  if (picks.size() > all.size()) {
+    throw model::InputError("--demos", 0, "",
+                            std::to_string(picks.size()) + " picks, more than the " +
+                                std::to_string(all.size()) + " demonstrations the inputs hold");
+  }
   trainer::Demonstrations out;
   for (int pick : picks) {
     if (pick < 1 || pick > static_cast<int>(all.size())) {
@@ -52,9 +61,7 @@ nlohmann::json describe_input(const std::vector<std::string>& paths) {
   model::Sha256 hash;
   nlohmann::json files = nlohmann::json::array();
   for (const std::string& path : paths) {
-    std::ifstream in(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    hash.update(bytes);
+    hash.update(model::read_file(path, trainer::kMaxInputFileBytes));
     files.push_back(file_name(path));
   }
   return {{"files", files}, {"sha256", hash.hex_digest()}};
@@ -109,17 +116,18 @@ void add_train_command(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   cmd->add_option("--seed", p.seed, "Seed of the merge order and the check set")
       ->capture_default_str();
-  cmd->add_option("--e-max", opt->e_max,
-                  "Absolute accuracy bound (default max(0.2, 1.15 x initial e_bar))");
+  opt->e_max_given = cmd->add_option(
+      "--e-max", opt->e_max, "Absolute accuracy bound (default max(0.2, 1.15 x initial e_bar))");
   auto* retry =
       cmd->add_flag("--retry-changed", opt->retry_changed,
                     "Retry a rejected pair once a neighbour of it has merged (default in d <= 2)");
   cmd->add_flag("--no-retry-changed", opt->never_retry,
                 "Never retry a rejected pair (default in d > 2)")
       ->excludes(retry);
-  cmd->add_option("--b-core", opt->b_core,
-                  "(b) is required where p >= this x min p over the training points; --alpha's "
-                  "value: everywhere in D (default 1 in d <= 2, alpha in d > 2)");
+  opt->b_core_given =
+      cmd->add_option("--b-core", opt->b_core,
+                      "(b) is required where p >= this x min p over the training points; --alpha's "
+                      "value: everywhere in D (default 1 in d <= 2, alpha in d > 2)");
   cmd->add_flag("--literal-error", p.literal_error_gate,
                 "Gate on the literal Eq. 3 form (sqrt of the mean)");
   cmd->add_option("--alpha", p.alpha, "Domain D: delta = alpha x min p over training points")
@@ -140,7 +148,8 @@ void add_train_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--validation-points", p.validation_points,
                   "Fresh points for the final validation")
       ->capture_default_str();
-  cmd->add_option("--dt", opt->dt, "Sample period [s] for CSV files without a t column");
+  opt->dt_given =
+      cmd->add_option("--dt", opt->dt, "Sample period [s] for CSV files without a t column");
   cmd->add_option("--end-tolerance", opt->load.end_tolerance_rel,
                   "Demo end points may differ by this x box diagonal")
       ->capture_default_str();
@@ -154,11 +163,15 @@ void add_train_command(CLI::App& app, Commands& commands) {
   cmd->add_flag("-q,--quiet", opt->quiet, "No progress lines on stderr");
   cmd->callback([opt, &commands] {
     commands.run = [opt]() -> int {
-      if (opt->dt > 0.0) opt->load.dt = opt->dt;
-      if (opt->e_max > 0.0) opt->params.e_max = opt->e_max;
-      if (opt->b_core > 0.0) opt->params.b_core = opt->b_core;
+      if (opt->dt_given->count() > 0) opt->load.dt = opt->dt;
+      if (opt->e_max_given->count() > 0) opt->params.e_max = opt->e_max;
+      if (opt->b_core_given->count() > 0) opt->params.b_core = opt->b_core;
       if (opt->retry_changed || opt->never_retry) opt->params.context_keys = opt->retry_changed;
       try {
+        // Usage and the output are checked before anything is read or trained.
+        trainer::check_parameters(opt->params);
+        trainer::check_load_options(opt->load);
+        model::check_output_path(opt->output, opt->inputs);
         const trainer::Demonstrations demos =
             select_demos(trainer::load_demonstrations(opt->inputs, opt->load), opt->demos);
         const trainer::ProgressFn progress = [opt](const std::string& line) {

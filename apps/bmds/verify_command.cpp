@@ -14,6 +14,7 @@
 #include "bmds/model/input_error.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 namespace bmds::app {
 namespace {
@@ -24,14 +25,19 @@ struct VerifyArgs {
   std::string lasa_shape;
   std::string lasa_dir;
   double enlarge = 0.5;
-  double dt_s = 0.0;
+  double dt_s = 0.0;  ///< used when dt_given
   double time_limit_s = 60.0;
-  double tolerance = 0.0;
+  double tolerance = 0.0;  ///< used when tolerance_given
+  const CLI::Option* dt_given = nullptr;
+  const CLI::Option* tolerance_given = nullptr;
   int grid = 16;
   int fine_grid = 64;
   int random_starts = 256;
   unsigned long seed = 1;
 };
+
+// Bounds the work per start (and its recorded path): 10^7 steps of a K = 10 model are ~10 s.
+constexpr double kMaxStepsPerStart = 1e7;
 
 // Euler with a step well inside the stability limit of the fastest local linear model
 // (|1 + dt lambda| < 1 needs dt < 2 / |lambda|; rho(A) <= |A|_F).
@@ -71,9 +77,16 @@ int run_verify(const VerifyArgs& args) {
   o.box = evaluation::enlarge(
       demos.empty() ? evaluation::model_box(file) : evaluation::demos_box(demos), args.enlarge);
   o.target = file.target;
-  o.dt_s = args.dt_s > 0.0 ? args.dt_s : default_dt(file);
+  o.dt_s = args.dt_given->count() > 0 ? args.dt_s : default_dt(file);
   o.time_limit_s = args.time_limit_s;
-  o.tolerance = args.tolerance;
+  if (o.time_limit_s / o.dt_s > kMaxStepsPerStart) {
+    throw model::InputError("options", 0, "--time-limit",
+                            std::to_string(o.time_limit_s / o.dt_s) +
+                                " Euler steps per start (--time-limit / --dt), above the limit "
+                                "of " +
+                                std::to_string(kMaxStepsPerStart));
+  }
+  o.tolerance = args.tolerance_given->count() > 0 ? args.tolerance : 0.0;
   o.coarse_grid = args.grid;
   o.fine_grid = args.fine_grid;
   o.random_starts = args.random_starts;
@@ -100,15 +113,26 @@ void add_verify_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--lasa-shape", args->lasa_shape, "LASA shape name giving the box (e.g. GShape)");
   cmd->add_option("--lasa-dir", args->lasa_dir, "LASA mat/ folder (default: $BMDS_LASA_DIR)");
   cmd->add_option("--enlarge", args->enlarge, "box growth, fraction of its size")
+      ->check(finite_in(0.0, 10.0))
       ->capture_default_str();
-  cmd->add_option("--dt", args->dt_s, "Euler step [s] (default: 0.1 / max |A^k|_F, at most 0.05)");
-  cmd->add_option("--time-limit", args->time_limit_s, "per start [s]")->capture_default_str();
-  cmd->add_option("--tolerance", args->tolerance,
-                  "convergence radius around the target (default: 1e-3 of the box diagonal)");
-  cmd->add_option("--grid", args->grid, "coarse grid per axis (d <= 2)")->capture_default_str();
+  args->dt_given = cmd->add_option("--dt", args->dt_s,
+                                   "Euler step [s] (default: 0.1 / max |A^k|_F, at most 0.05)")
+                       ->check(finite_in(1e-6, 10.0));
+  cmd->add_option("--time-limit", args->time_limit_s, "per start [s]")
+      ->check(finite_in(0.0, 1e5, true))
+      ->capture_default_str();
+  args->tolerance_given =
+      cmd->add_option("--tolerance", args->tolerance,
+                      "convergence radius around the target (default: 1e-3 of the box diagonal)")
+          ->check(finite_in(0.0, 1e15, true));
+  cmd->add_option("--grid", args->grid, "coarse grid per axis (d <= 2)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->add_option("--fine-grid", args->fine_grid, "fine grid per axis (d = 2; 0 skips)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cmd->add_option("--random", args->random_starts, "random starts in the box")
+      ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "seed of the random starts")->capture_default_str();
   cmd->callback([args, &commands] { commands.run = [args] { return run_verify(*args); }; });

@@ -1,12 +1,8 @@
 // CSV demonstrations (format: docs/input-formats.md): a header of x1..xd, optional v1..vd,
-// t and demo columns; `#` comment lines; rows of one demo contiguous.
-#include <cerrno>
+// t and demo columns; `#` comment lines; rows of one demo contiguous. The file is read whole,
+// up to its size limit; every other limit is checked on the line that would exceed it.
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,7 +11,11 @@
 #include <vector>
 
 #include "bmds/model/input_error.hpp"
+#include "bmds/model/printable.hpp"
+#include "bmds/model/read_file.hpp"
+#include "bmds/trainer/input_limits.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
+#include "demo_values.hpp"
 
 namespace bmds::trainer {
 namespace {
@@ -56,13 +56,8 @@ std::optional<double> parse_number(std::string_view text, bool* out_of_range = n
   return value;
 }
 
-std::string number_text(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 // "x7" -> 7 for prefix 'x'; nullopt when the name is not that prefix and a positive integer.
+// Large indices are returned as they are (the caller refuses them by the dimension limit).
 std::optional<int> indexed_column(std::string_view name, char prefix) {
   if (name.size() < 2 || name.front() != prefix || name[1] == '0') return std::nullopt;
   int value = 0;
@@ -95,33 +90,30 @@ class CsvReader {
     throw model::InputError(path_, line, column, problem);
   }
 
-  Demonstrations read() {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path_, ec)) fail(0, "", "cannot read: is a directory");
-    std::ifstream in(path_, std::ios::binary);
-    if (!in) fail(0, "", std::string("cannot open: ") + std::strerror(errno));
+  Demonstrations read() { return parse(model::read_file(path_, kMaxInputFileBytes)); }
 
-    std::string line;
+  Demonstrations parse(std::string_view text) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
     int line_no = 0;
     bool any_content = false;
     bool have_header = false;
     Layout layout;
     std::vector<DemoRows> demos;
     std::map<std::string, std::size_t> demo_index;  // demo name -> position in `demos`
-    while (std::getline(in, line)) {
+    while (!text.empty()) {
       ++line_no;
-      const std::string_view text = trim(line);
-      if (text.empty()) continue;
+      const std::string_view line = next_line(text, line_no);
+      const std::string_view trimmed = trim(line);
+      if (trimmed.empty()) continue;
       any_content = true;
-      if (text.front() == '#') continue;
+      if (trimmed.front() == '#') continue;
       if (!have_header) {
-        layout = header(text, line_no);
+        layout = header(trimmed, line_no);
         have_header = true;
         continue;
       }
-      row(text, line_no, layout, demos, demo_index);
+      row(trimmed, line_no, layout, demos, demo_index);
     }
-    if (in.bad()) fail(line_no, "", "read error after this line");
     if (!any_content) fail(0, "", "empty file: expected a header line such as 'x1,x2'");
     if (!have_header) fail(line_no, "", "missing header: the file holds only comments");
     if (demos.empty()) {
@@ -131,6 +123,22 @@ class CsvReader {
   }
 
  private:
+  // Cuts the first line (ended by LF, CRLF or a lone CR) off `text`.
+  std::string_view next_line(std::string_view& text, int line_no) const {
+    const std::size_t end = text.find_first_of("\r\n");
+    const std::size_t length = end == std::string_view::npos ? text.size() : end;
+    if (length > kMaxLineBytes) {
+      fail(line_no, "",
+           "line longer than the limit of " + std::to_string(kMaxLineBytes) +
+               " bytes: " + model::printable(text.substr(0, length)));
+    }
+    const std::string_view line = text.substr(0, length);
+    std::size_t skip = length;
+    if (skip < text.size()) skip += text.compare(skip, 2, "\r\n") == 0 ? 2 : 1;
+    text.remove_prefix(skip);
+    return line;
+  }
+
   Layout header(std::string_view text, int line_no) {
     header_line_ = line_no;
     const auto fields = split_fields(text);
@@ -167,17 +175,17 @@ class CsvReader {
     }
     if (xs.empty()) fail(line_no, "x1", "missing: at least the position column x1 is required");
     const int dim = xs.rbegin()->first;
+    if (dim > kMaxInputDim) {
+      fail(line_no, "x" + std::to_string(dim),
+           "dimension d = " + std::to_string(dim) + " is above the maximum " +
+               std::to_string(kMaxInputDim));
+    }
     for (int k = 1; k <= dim; ++k) {
       if (xs.count(k) == 0) {
         fail(line_no, "x" + std::to_string(k),
              "missing: position columns must be x1..xd without gaps (found x" +
                  std::to_string(dim) + ")");
       }
-    }
-    if (dim > kMaxInputDim) {
-      fail(line_no, "x" + std::to_string(dim),
-           "dimension d = " + std::to_string(dim) + " is above the maximum " +
-               std::to_string(kMaxInputDim));
     }
     if (!vs.empty()) {
       for (int k = 1; k <= dim; ++k) {
@@ -196,11 +204,7 @@ class CsvReader {
         fail(line_no, "t",
              "missing: no time column 't' and no sample period given (bmds train --dt)");
       }
-      if (!(std::isfinite(*options_.dt) && *options_.dt > 0.0)) {
-        fail(0, "dt",
-             "the given sample period must be positive and finite, found " +
-                 number_text(*options_.dt));
-      }
+      if (const auto problem = dt_problem(*options_.dt)) fail(0, "dt", *problem);
     }
     layout.dim = dim;
     for (int k = 1; k <= dim; ++k) layout.x_col.push_back(xs[k]);
@@ -212,17 +216,15 @@ class CsvReader {
     bool out_of_range = false;
     const auto parsed = parse_number(field, &out_of_range);
     if (out_of_range) {
-      fail(line_no, column, "number out of the range of double: '" + std::string(field) + "'");
+      fail(line_no, column, "number out of the range of double: " + model::printable(field));
     }
-    if (!parsed) fail(line_no, column, "not a number: '" + std::string(field) + "'");
-    if (!std::isfinite(*parsed)) {
-      fail(line_no, column, std::string(std::isnan(*parsed) ? "NaN" : "Inf") + " is not allowed");
-    }
+    if (!parsed) fail(line_no, column, "not a number: " + model::printable(field));
+    if (const auto problem = value_problem(*parsed)) fail(line_no, column, *problem);
     return *parsed;
   }
 
   void row(std::string_view text, int line_no, const Layout& layout, std::vector<DemoRows>& demos,
-           std::map<std::string, std::size_t>& demo_index) const {
+           std::map<std::string, std::size_t>& demo_index) {
     const auto fields = split_fields(text);
     if (fields.size() != layout.names.size()) {
       fail(line_no, "",
@@ -237,17 +239,34 @@ class CsvReader {
     }
     const auto found = demo_index.find(name);
     if (found == demo_index.end()) {
+      if (demos.size() >= static_cast<std::size_t>(kMaxDemos)) {
+        fail(line_no, "demo",
+             "demo " + model::printable(name) + " would be demo " + std::to_string(kMaxDemos + 1) +
+                 ", above the limit of " + std::to_string(kMaxDemos));
+      }
       demo_index.emplace(name, demos.size());
       demos.push_back(DemoRows{name, line_no, line_no, {}, {}, {}});
     } else if (found->second + 1 != demos.size()) {
       const DemoRows& earlier = demos[found->second];
       fail(line_no, "demo",
-           "rows of demo '" + name + "' are not contiguous: it ran on lines " +
+           "rows of demo " + model::printable(name) + " are not contiguous: it ran on lines " +
                std::to_string(earlier.first_line) + "-" + std::to_string(earlier.last_line) +
-               ", then demo '" + demos.back().name + "' began");
+               ", then demo " + model::printable(demos.back().name) + " began");
     }
     DemoRows& demo = demos.back();
     demo.last_line = line_no;
+    if (static_cast<long>(demo.pos.size()) / layout.dim >= kMaxSamplesPerDemo) {
+      fail(
+          line_no, layout.demo_col >= 0 ? "demo" : "",
+          "more than " + std::to_string(kMaxSamplesPerDemo) + " samples in " +
+              (name.empty() ? std::string("the demonstration") : "demo " + model::printable(name)) +
+              " (the limit)");
+    }
+    values_ += layout.dim * (layout.v_col.empty() ? 1 : 2) + (layout.t_col >= 0 ? 1 : 0);
+    if (values_ > kMaxValues) {
+      fail(line_no, "",
+           "more than " + std::to_string(kMaxValues) + " numbers in the file (the limit)");
+    }
     for (int k = 0; k < layout.dim; ++k) {
       const int c = layout.x_col[static_cast<std::size_t>(k)];
       demo.pos.push_back(value(fields[static_cast<std::size_t>(c)], line_no,
@@ -260,11 +279,12 @@ class CsvReader {
     }
     if (layout.t_col >= 0) {
       const double t = value(fields[static_cast<std::size_t>(layout.t_col)], line_no, "t");
-      if (!demo.time.empty() && !(t > demo.time.back())) {
-        fail(line_no, "t",
-             "time not strictly increasing within demo" +
-                 (name.empty() ? std::string() : " '" + name + "'") + ": " + number_text(t) +
-                 " after " + number_text(demo.time.back()));
+      if (!demo.time.empty()) {
+        if (const auto problem = time_step_problem(demo.time.back(), t)) {
+          fail(
+              line_no, "t",
+              *problem + (name.empty() ? std::string() : " (demo " + model::printable(name) + ")"));
+        }
       }
       demo.time.push_back(t);
     }
@@ -276,7 +296,7 @@ class CsvReader {
     const Eigen::Index d = layout.dim;
     for (const DemoRows& rows : demos) {
       const auto samples = static_cast<Eigen::Index>(rows.pos.size()) / d;
-      const std::string which = rows.name.empty() ? "" : "demo '" + rows.name + "'";
+      const std::string which = rows.name.empty() ? "" : "demo " + model::printable(rows.name);
       if (samples < 3) {
         fail(rows.first_line, layout.demo_col >= 0 ? "demo" : "",
              (which.empty() ? std::string("the demonstration") : which) + " has only " +
@@ -307,12 +327,18 @@ class CsvReader {
   std::string path_;
   const LoadOptions& options_;
   int header_line_ = 0;
+  long values_ = 0;  ///< numbers read so far
 };
 
 }  // namespace
 
 Demonstrations load_csv(const std::string& path, const LoadOptions& options) {
   return CsvReader(path, options).read();
+}
+
+Demonstrations parse_csv(std::string_view text, const std::string& name,
+                         const LoadOptions& options) {
+  return CsvReader(name, options).parse(text);
 }
 
 }  // namespace bmds::trainer

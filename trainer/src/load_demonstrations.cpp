@@ -6,15 +6,31 @@
 #include <filesystem>
 
 #include "bmds/model/input_error.hpp"
+#include "bmds/model/printable.hpp"
+#include "bmds/trainer/input_limits.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
+#include "demo_values.hpp"
 
 namespace bmds::trainer {
 namespace {
 
-std::string number_text(double x) {
+std::string short_number(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", x);
   return buf;
+}
+
+// Where in a demo the first value that breaks the rules of demo_values.hpp is, or nullopt.
+std::optional<std::string> first_bad_value(const Eigen::MatrixXd& m, const char* what) {
+  for (Eigen::Index c = 0; c < m.cols(); ++c) {
+    for (Eigen::Index r = 0; r < m.rows(); ++r) {
+      if (const auto problem = value_problem(m(r, c))) {
+        return std::string(what) + " at row " + std::to_string(r + 1) + ", sample " +
+               std::to_string(c + 1) + ": " + *problem;
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 std::string lower_extension(const std::string& path) {
@@ -37,11 +53,7 @@ std::string who(const Demonstration& demo, const std::string& file) {
 void check_set(const Demonstrations& demos, const std::vector<std::string>& files,
                const LoadOptions& options) {
   if (demos.empty()) throw model::InputError("input", 0, "", "no demonstrations");
-  if (!(options.end_tolerance_rel >= 0.0 && std::isfinite(options.end_tolerance_rel))) {
-    throw model::InputError(
-        "options", 0, "end_tolerance_rel",
-        "must be finite and >= 0, found " + number_text(options.end_tolerance_rel));
-  }
+  check_load_options(options);
   const Demonstration& first = demos.front();
   const Eigen::Index d = first.pos.rows();
   for (std::size_t i = 0; i < demos.size(); ++i) {
@@ -59,16 +71,20 @@ void check_set(const Demonstrations& demos, const std::vector<std::string>& file
     }
     const Eigen::Index samples = demo.pos.cols();
     if (samples < 3) fail("only " + std::to_string(samples) + " samples; at least 3 are needed");
-    if (!demo.pos.allFinite()) fail("non-finite position");
+    if (samples > kMaxSamplesPerDemo) {
+      fail(std::to_string(samples) + " samples, above the limit of " +
+           std::to_string(kMaxSamplesPerDemo));
+    }
+    if (const auto bad = first_bad_value(demo.pos, "position")) fail(*bad);
     if (demo.vel.size() != 0 && (demo.vel.rows() != d || demo.vel.cols() != samples)) {
       fail("velocity shape differs from the position shape");
     }
-    if (demo.vel.size() != 0 && !demo.vel.allFinite()) fail("non-finite velocity");
+    if (const auto bad = first_bad_value(demo.vel, "velocity")) fail(*bad);
     if (demo.time.size() != samples) fail("number of time stamps differs from the sample count");
-    if (!demo.time.allFinite()) fail("non-finite time stamp");
+    if (const auto bad = first_bad_value(demo.time.transpose(), "time")) fail(*bad);
     for (Eigen::Index s = 1; s < samples; ++s) {
-      if (!(demo.time[s] > demo.time[s - 1])) {
-        fail("time not strictly increasing at sample " + std::to_string(s + 1));
+      if (const auto problem = time_step_problem(demo.time[s - 1], demo.time[s])) {
+        fail("sample " + std::to_string(s + 1) + ": " + *problem);
       }
     }
   }
@@ -98,21 +114,35 @@ void check_set(const Demonstrations& demos, const std::vector<std::string>& file
   if (worst_distance > allowed) {
     throw model::InputError(
         files[worst], 0, "",
-        who(demos[worst], files[worst]) + "ends " + number_text(worst_distance) +
+        who(demos[worst], files[worst]) + "ends " + short_number(worst_distance) +
             " away from the mean end point of all demos (the target); allowed: " +
-            number_text(options.end_tolerance_rel) + " x bounding-box diagonal " +
-            number_text(diagonal) + " = " + number_text(allowed) +
+            short_number(options.end_tolerance_rel) + " x bounding-box diagonal " +
+            short_number(diagonal) + " = " + short_number(allowed) +
             " (the paper assumes one target shared by all demonstrations)");
   }
 }
 
 }  // namespace
 
+void check_load_options(const LoadOptions& options) {
+  if (options.dt) {
+    if (const auto problem = dt_problem(*options.dt))
+      throw model::InputError("options", 0, "dt", *problem);
+  }
+  if (!(options.end_tolerance_rel >= 0.0 && options.end_tolerance_rel <= 1.0)) {
+    throw model::InputError(
+        "options", 0, "end_tolerance_rel",
+        "must be finite and in [0, 1], found " + short_number(options.end_tolerance_rel));
+  }
+}
+
 Demonstrations load_demonstrations(const std::vector<std::string>& paths,
                                    const LoadOptions& options) {
   if (paths.empty()) throw model::InputError("input", 0, "", "no input files given");
+  check_load_options(options);
   Demonstrations all;
   std::vector<std::string> files;
+  long values = 0;
   for (const std::string& path : paths) {
     const std::string ext = lower_extension(path);
     Demonstrations loaded;
@@ -121,12 +151,27 @@ Demonstrations load_demonstrations(const std::vector<std::string>& paths,
     } else if (ext == ".csv") {
       loaded = load_csv(path, options);
     } else {
-      throw model::InputError(path, 0, "",
-                              "unknown file type '" + ext + "' (expected .mat (LASA) or .csv)");
+      throw model::InputError(
+          path, 0, "",
+          "unknown file type " + model::printable(ext) + " (expected .mat (LASA) or .csv)");
     }
     for (Demonstration& demo : loaded) {
+      values += static_cast<long>(demo.pos.size() + demo.vel.size() + demo.time.size());
       all.push_back(std::move(demo));
       files.push_back(path);
+    }
+    // Each file kept its own limits; together they may not exceed them either.
+    if (all.size() > static_cast<std::size_t>(kMaxDemos)) {
+      throw model::InputError(path, 0, "",
+                              "the inputs hold " + std::to_string(all.size()) +
+                                  " demonstrations up to this file, above the limit of " +
+                                  std::to_string(kMaxDemos));
+    }
+    if (values > kMaxValues) {
+      throw model::InputError(path, 0, "",
+                              "the inputs hold " + std::to_string(values) +
+                                  " numbers up to this file, above the limit of " +
+                                  std::to_string(kMaxValues));
     }
   }
   check_set(all, files, options);

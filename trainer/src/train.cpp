@@ -196,10 +196,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   const bool planar = demos.empty() || demos.front().pos.rows() <= 2;
   if (!params.b_core) params.b_core = planar ? 1.0 : params.alpha;
   if (!params.context_keys) params.context_keys = planar;
-  if (params.restarts < 1) throw TrainingError("--restarts must be at least 1");
-  if (!(params.alpha > 0.0) || !(params.b_core.value_or(params.alpha) >= params.alpha)) {
-    throw TrainingError("--alpha must be positive and --b-core at least --alpha");
-  }
+  check_parameters(params);
   const PreprocessedDemos pre = preprocess(demos, params);
   const AlignedDemos aligned = align(pre, params.num_samples);
   // One chain of Gaussians represents one pattern: refuse demos that follow several.

@@ -51,3 +51,12 @@ struct TrainParameters {
 };
 
 }  // namespace bmds::trainer
+
+namespace bmds::trainer {
+
+/// Every parameter finite and in its range (docs/input-formats.md, "Limits"): throws
+/// InputError("options", 0, "--option", ...) naming the command-line option and the value.
+/// train() calls it first; `bmds train` before it reads any input.
+void check_parameters(const TrainParameters& params);
+
+}  // namespace bmds::trainer
