@@ -11,6 +11,8 @@ add_library(bmds_model STATIC
   src/mixture_density.cpp
   src/model_file.cpp
   src/packed_model.cpp
+  src/printable.cpp
+  src/read_file.cpp
   src/sha256.cpp
   src/validate_model.cpp
 )

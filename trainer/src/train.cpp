@@ -21,10 +21,7 @@ TrainParameters resolve_parameters(const Demonstrations& demos, const TrainParam
   const bool planar = demos.empty() || demos.front().pos.rows() <= 2;
   if (!params.b_core) params.b_core = planar ? 1.0 : params.alpha;
   if (!params.context_keys) params.context_keys = planar;
-  if (params.restarts < 1) throw TrainingError("--restarts must be at least 1");
-  if (!(params.alpha > 0.0) || !(params.b_core.value_or(params.alpha) >= params.alpha)) {
-    throw TrainingError("--alpha must be positive and --b-core at least --alpha");
-  }
+  check_parameters(params);
   return params;
 }
 
