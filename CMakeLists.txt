@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(bmds VERSION 0.1.0 LANGUAGES CXX)
+project(bmds VERSION 0.2.0 LANGUAGES CXX)
 
 # Binary Merging (Khansari-Zadeh & Billard, ICRA 2010): trainer, code generator, runtime.
 

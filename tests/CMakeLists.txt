@@ -115,6 +115,12 @@ if(TARGET bmds)
                                                  -Wpedantic -Werror)
   add_test(NAME codegen_user_style_program COMMAND test_user_style)
 
+  # `bmds --version` prints the project's version, which is the package's (packaging/).
+  string(REPLACE "." "\\." _version_regex ${PROJECT_VERSION})
+  add_test(NAME bmds_version_is_project_version COMMAND bmds --version)
+  set_tests_properties(bmds_version_is_project_version PROPERTIES
+    PASS_REGULAR_EXPRESSION "^bmds ${_version_regex}\n$")
+
   set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_codegen_cli.cmake)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   add_test(NAME codegen_cli_matches_golden COMMAND ${CMAKE_COMMAND}

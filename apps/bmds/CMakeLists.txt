@@ -10,3 +10,4 @@ add_executable(bmds
   benchmark_command.cpp
 )
 target_link_libraries(bmds PRIVATE bmds::trainer bmds::codegen bmds::evaluation CLI11::CLI11 bmds::warnings)
+target_compile_definitions(bmds PRIVATE BMDS_VERSION_STRING="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "bmds: Binary Merging (Khansari-Zadeh & Billard, ICRA 2010) - learn stable GMM dynamical "
       "systems from demonstrations, generate malloc-free C++ for them, run them on a robot."};
+  app.set_version_flag("--version", "bmds " BMDS_VERSION_STRING);
   app.require_subcommand(1);
   bmds::app::Commands commands;
   bmds::app::register_commands(app, commands);
