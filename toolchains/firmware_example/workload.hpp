@@ -5,15 +5,15 @@
 // Real-time safe: yes (no heap, no exceptions, no I/O).
 #pragma once
 
+#include "bmds/runtime/fingerprint.hpp"
 #include "bmds/runtime/integrate.hpp"
-#include "fnv1a.hpp"
 
 namespace bmds_firmware {
 
 /// Adds one evaluation to the hash: every velocity component's bits, the region, D membership
 /// and the status (one-ulp differences must show: an integrated state could hide them).
 template <typename Scalar, int Dim>
-void hash_evaluation(Fnv1a64& hash, const bmds::Evaluation<Scalar, Dim>& e) noexcept {
+void hash_evaluation(bmds::Fnv1a64& hash, const bmds::Evaluation<Scalar, Dim>& e) noexcept {
   for (int i = 0; i < Dim; ++i) hash.add_bits(e.velocity[i]);
   hash.add_byte(static_cast<std::uint8_t>(e.region));
   hash.add_byte(e.in_domain ? 1 : 0);
@@ -76,7 +76,7 @@ void for_each_grid_state(const View& model, Visitor&& visit) noexcept {
 /// The field of Eq. 10 at every fixed state (for_each_grid_state), hashed.
 template <typename View>
 GridResult evaluate_grid(const View& model) noexcept {
-  Fnv1a64 hash;
+  bmds::Fnv1a64 hash;
   GridResult result;
   for_each_grid_state(model, [&](const bmds::StateVector<typename View::Scalar, View::Dim>& xi) {
     const auto e = bmds::evaluate(model, xi);
@@ -105,7 +105,7 @@ TrajectoryResult<typename View::Scalar, View::Dim> integrate_trajectory(
     typename View::Scalar max_speed_per_s) noexcept {
   using Scalar = typename View::Scalar;
   TrajectoryResult<Scalar, View::Dim> result;
-  Fnv1a64 hash;
+  bmds::Fnv1a64 hash;
   auto xi = start;
   const Scalar dt_s = Scalar(0x1p-8);
   for (int n = 0; n < steps; ++n) {
