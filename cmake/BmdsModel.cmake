@@ -3,8 +3,10 @@
 #
 # Runs `bmds codegen` at build time on MODEL (re-run when the model or the generator changes)
 # and creates the INTERFACE library <target>: link it and `#include "<NAME>_model.hpp"` (or
-# HEADER). NAME defaults to <target>, SCALAR to double. The generator is the `bmds` target of
-# this build, or the executable in BMDS_CODEGEN_EXECUTABLE when set.
+# HEADER). NAME defaults to <target>, SCALAR to double. The generator is the executable in
+# BMDS_CODEGEN_EXECUTABLE when set, else bmds::bmds: the `bmds` tool of this build (bmds's own
+# tree, add_subdirectory or FetchContent) or the installed one (find_package(bmds)). It runs on
+# the build machine, also when the project is cross-compiled: host tool, target runtime.
 function(bm_add_model)
   cmake_parse_arguments(ARG "" "TARGET;MODEL;SCALAR;NAME;HEADER;CHECK_SAMPLES" "" ${ARGN})
   if(NOT ARG_TARGET OR NOT ARG_MODEL)
@@ -29,15 +31,21 @@ function(bm_add_model)
   if(DEFINED ARG_CHECK_SAMPLES)
     set(_checks --check-samples ${ARG_CHECK_SAMPLES})
   endif()
+  # $<TARGET_FILE:...> rather than the target's name: CMake would prepend the cross-compiling
+  # emulator to a target name, and the generator is a host program.
   if(BMDS_CODEGEN_EXECUTABLE)
     set(_generator ${BMDS_CODEGEN_EXECUTABLE})
     set(_generator_dep)
-  elseif(TARGET bmds)
-    set(_generator $<TARGET_FILE:bmds>)
-    set(_generator_dep bmds)
+    if(IS_ABSOLUTE "${BMDS_CODEGEN_EXECUTABLE}")
+      set(_generator_dep ${BMDS_CODEGEN_EXECUTABLE})
+    endif()
+  elseif(TARGET bmds::bmds)
+    set(_generator $<TARGET_FILE:bmds::bmds>)
+    set(_generator_dep bmds::bmds)
   else()
-    message(FATAL_ERROR "bm_add_model(${ARG_TARGET}): no generator: build the `bmds` tool in this "
-                        "project or set BMDS_CODEGEN_EXECUTABLE")
+    message(FATAL_ERROR "bm_add_model(${ARG_TARGET}): no generator: find_package(bmds) for the "
+                        "installed tool, build bmds in this project (add_subdirectory, "
+                        "FetchContent), or set BMDS_CODEGEN_EXECUTABLE")
   endif()
   get_filename_component(_model ${ARG_MODEL} ABSOLUTE)
   set(_dir ${CMAKE_CURRENT_BINARY_DIR}/bm_models/${ARG_TARGET})

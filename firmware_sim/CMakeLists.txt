@@ -37,7 +37,7 @@ endforeach()
 
 
 # Where the `vcan` VM test (registered in tests/CMakeLists.txt) keeps Debian's kernel.
-set(BMDS_VM_CACHE_DIR "${CMAKE_SOURCE_DIR}/build/vm-cache" CACHE PATH
+set(BMDS_VM_CACHE_DIR "${PROJECT_SOURCE_DIR}/build/vm-cache" CACHE PATH
     "Where the VM test keeps Debian's kernel between runs")
 
 # Offline programs of the Katana scenario (may allocate; use the trainer's file handling).

@@ -12,10 +12,14 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm
   set(_bmds_is_cortex_m TRUE)
 endif()
 
+# The firmware also runs the consumer example's 1 kHz loop (examples/consumer/control_loop.hpp),
+# so that the consumer built against the installed package can be compared with it.
+set(_bmds_firmware_includes ${CMAKE_CURRENT_SOURCE_DIR}/firmware_example
+                            ${PROJECT_SOURCE_DIR}/examples/consumer)
 add_library(bmds_firmware_models INTERFACE)
 add_library(bmds::firmware_models ALIAS bmds_firmware_models)
 target_include_directories(bmds_firmware_models INTERFACE ${PROJECT_SOURCE_DIR}/tests/golden
-                                                          ${CMAKE_CURRENT_SOURCE_DIR}/firmware_example)
+                                                          ${_bmds_firmware_includes})
 target_link_libraries(bmds_firmware_models INTERFACE bmds::runtime bmds::deterministic)
 
 function(bmds_add_firmware name source)
@@ -63,7 +67,7 @@ function(bmds_add_contraction_control test_name)
   endif()
   add_executable(firmware_example_fma firmware_example/firmware_example.cpp)
   target_include_directories(firmware_example_fma PRIVATE ${PROJECT_SOURCE_DIR}/tests/golden
-                             ${CMAKE_CURRENT_SOURCE_DIR}/firmware_example)
+                             ${_bmds_firmware_includes})
   target_link_libraries(firmware_example_fma PRIVATE bmds::runtime bmds::warnings)
   target_compile_definitions(firmware_example_fma PRIVATE EIGEN_DONT_VECTORIZE)
   target_compile_options(firmware_example_fma PRIVATE ${ARGN} -ffp-contract=fast -fno-exceptions
@@ -100,8 +104,7 @@ endif()
 # expected output as with the committed headers.
 if(CMAKE_CROSSCOMPILING AND BMDS_CODEGEN_EXECUTABLE)
   add_executable(firmware_example_codegen firmware_example/firmware_example.cpp)
-  target_include_directories(firmware_example_codegen PRIVATE
-                             ${CMAKE_CURRENT_SOURCE_DIR}/firmware_example)
+  target_include_directories(firmware_example_codegen PRIVATE ${_bmds_firmware_includes})
   foreach(_m chain_d2_k8:chain2 chain_d6_k15:chain6)
     string(REPLACE ":" ";" _m ${_m})
     list(GET _m 0 _file)

@@ -4,7 +4,8 @@
 // For each model (tests/golden: the code generator's committed output, d = 2, K = 8 and
 // d = 6, K = 15, float and double) it evaluates the field of Eq. 10 on a fixed grid and
 // integrates trajectories from fixed starts, and prints an FNV-1a 64 hash over the bit patterns
-// of every evaluated velocity, plus the final states in hex-float (%a, exact). ctest compares
+// of every evaluated velocity, plus the final states in hex-float (%a, exact); then the consumer
+// example's 1 kHz Stepper loop (examples/consumer) on chain2f. ctest compares
 // the whole output with the x86-64 reference (expected_output.txt): equal means bit-identical.
 //
 // On Cortex-M, output and exit code go through semihosting (picolibc's libsemihost), so the
@@ -16,6 +17,7 @@
 #include "chain_d2_k8_float.hpp"
 #include "chain_d6_k15_double.hpp"
 #include "chain_d6_k15_float.hpp"
+#include "control_loop.hpp"
 #include "fp_environment.hpp"
 #include "workload.hpp"
 
@@ -62,6 +64,8 @@ int main() {
   failures += run_model("chain2", chain2::kModel);
   failures += run_model("chain6f", chain6f::kModel);
   failures += run_model("chain6", chain6::kModel);
+  // The consumer example's loop on its model (examples/consumer/arm.json is chain_d2_k8.json).
+  failures += consumer::print_loop(chain2f::kModel);
   if (failures != 0) {
     std::printf("FAILED: %d evaluations of finite states did not return Status::kOk\n", failures);
     return 1;

@@ -1,0 +1,45 @@
+# What ships: `cmake --install` puts the `bmds` tool, the header-only runtime, bm_add_model()
+# and the package config (find_package(bmds)) under a prefix, and `cpack -G DEB` packs the same
+# tree as bmds_<version>_<arch>.deb (docs/packaging.md). Host builds only.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The package config lives in share/: the runtime is architecture-independent, and a cross
+# build (whose library architecture is not the host's) searches share/cmake as well.
+set(BMDS_INSTALL_CMAKEDIR ${CMAKE_INSTALL_DATADIR}/cmake/bmds)
+
+set_target_properties(bmds_runtime PROPERTIES EXPORT_NAME runtime)
+set_target_properties(bmds_deterministic PROPERTIES EXPORT_NAME deterministic)
+install(TARGETS bmds_runtime bmds_deterministic bmds EXPORT bmdsTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/bmds
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT bmdsTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR})
+
+configure_package_config_file(bmdsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfig.cmake
+                              INSTALL_DESTINATION ${BMDS_INSTALL_CMAKEDIR})
+# 0.x: a minor release may change the model format or the API, so 0.2 accepts 0.2.* only.
+# ARCH_INDEPENDENT: a 32-bit Cortex-M build uses the package a 64-bit host installed.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bmdsConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion
+                                 ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/BmdsModel.cmake
+        DESTINATION ${BMDS_INSTALL_CMAKEDIR})
+
+# Starting points for a user's own project: the consumer example and the cross toolchains.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/consumer
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bmds/examples)
+install(FILES ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-common.cmake
+              ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-cortex-m3.cmake
+              ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-cortex-m4f.cmake
+              ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-cortex-m7.cmake
+              ${PROJECT_SOURCE_DIR}/toolchains/aarch64-linux-gnu.cmake
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bmds/toolchains)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+if(BMDS_BUILD_TESTS AND BMDS_TEST_PACKAGE)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,73 @@
+# Checks of an installed bmds tree (a `cmake --install` prefix or an unpacked .deb), shared by
+# install_prefix.cmake and deb_package.cmake.
+
+# ROOT: the prefix (holding bin/, include/, share/). VERSION: the project version.
+function(bmds_check_installed_tree root version)
+  foreach(_file bin/bmds include/bmds/runtime/evaluate.hpp include/bmds/runtime/stepper.hpp
+                include/bmds/runtime/fingerprint.hpp share/cmake/bmds/bmdsConfig.cmake
+                share/cmake/bmds/bmdsConfigVersion.cmake share/cmake/bmds/bmdsTargets.cmake
+                share/cmake/bmds/BmdsModel.cmake share/bmds/examples/consumer/CMakeLists.txt
+                share/bmds/toolchains/arm-none-eabi-cortex-m4f.cmake)
+    if(NOT EXISTS ${root}/${_file})
+      message(FATAL_ERROR "${root}: ${_file} is missing")
+    endif()
+  endforeach()
+
+  execute_process(COMMAND ${root}/bin/bmds --version OUTPUT_VARIABLE _out RESULT_VARIABLE _rc)
+  if(NOT _rc STREQUAL "0" OR NOT _out STREQUAL "bmds ${version}\n")
+    message(FATAL_ERROR "${root}/bin/bmds --version printed '${_out}' (exit ${_rc}), "
+                        "expected 'bmds ${version}'")
+  endif()
+
+  # Relocatable: no installed CMake file may name the tree it was built from.
+  foreach(_dir ${BMDS_SOURCE_DIR} ${BMDS_BINARY_DIR})
+    foreach(_file bmdsConfig.cmake bmdsTargets.cmake BmdsModel.cmake)
+      file(READ ${root}/share/cmake/bmds/${_file} _text)
+      string(FIND "${_text}" "${_dir}" _at)
+      if(NOT _at EQUAL -1)
+        message(FATAL_ERROR "${root}/share/cmake/bmds/${_file} names ${_dir}: not relocatable")
+      endif()
+    endforeach()
+  endforeach()
+
+  # find_package(bmds 0.2) takes 0.2.x only (0.x: a minor release may break), for 64-bit and
+  # 32-bit (Cortex-M) builds alike; the controls must be refused.
+  string(REGEX MATCH "^[0-9]+\\.[0-9]+" _minor ${version})
+  string(REGEX REPLACE "^([0-9]+)\\.([0-9]+).*" "\\1;\\2" _parts ${version})
+  list(GET _parts 0 _major)
+  list(GET _parts 1 _m)
+  math(EXPR _next "${_m} + 1")
+  math(EXPR _next_major "${_major} + 1")
+  set(_refused ${_major}.${_next} ${_next_major}.0)
+  if(_m GREATER 0)
+    math(EXPR _prev "${_m} - 1")
+    list(APPEND _refused ${_major}.${_prev})
+  endif()
+  set(_cases "${_minor}:8:TRUE" "${version}:4:TRUE")
+  foreach(_want IN LISTS _refused)
+    list(APPEND _cases "${_want}:8:FALSE")
+  endforeach()
+  foreach(_case IN LISTS _cases)
+    string(REPLACE ":" ";" _case ${_case})
+    list(GET _case 0 _want)
+    list(GET _case 1 CMAKE_SIZEOF_VOID_P)
+    list(GET _case 2 _expected)
+    set(PACKAGE_FIND_VERSION ${_want})
+    string(REPLACE "." ";" _parts ${_want})
+    list(GET _parts 0 PACKAGE_FIND_VERSION_MAJOR)
+    list(GET _parts 1 PACKAGE_FIND_VERSION_MINOR)
+    set(PACKAGE_VERSION_COMPATIBLE)
+    set(PACKAGE_VERSION_UNSUITABLE)
+    include(${root}/share/cmake/bmds/bmdsConfigVersion.cmake)
+    set(_got FALSE)
+    if(PACKAGE_VERSION_COMPATIBLE AND NOT PACKAGE_VERSION_UNSUITABLE)
+      set(_got TRUE)
+    endif()
+    if(NOT _got STREQUAL _expected)
+      message(FATAL_ERROR "bmdsConfigVersion.cmake (${version}): a request for ${_want} "
+                          "(pointer size ${CMAKE_SIZEOF_VOID_P}) gives ${_got}, expected ${_expected}")
+    endif()
+  endforeach()
+  message("${root}: complete, bmds --version = ${version}, relocatable; the version file takes "
+          "${_minor} and ${version} (also 32-bit) and refuses ${_refused}")
+endfunction()
