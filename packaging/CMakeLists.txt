@@ -40,6 +40,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-common.cmake
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+include(${CMAKE_CURRENT_SOURCE_DIR}/debian_package.cmake)
+
 if(BMDS_BUILD_TESTS AND BMDS_TEST_PACKAGE)
   add_subdirectory(tests)
 endif()

@@ -35,3 +35,15 @@ bmds_add_consumer_test(consumer_fetchcontent_matches_firmware_example
   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/fetchcontent -DBUILD=${_dir}/consumer-fetchcontent
   -DPROGRAM=consumer/controller -DBUILD_TARGET=controller
   "-DEXTRA=-DBMDS_SOURCE_DIR=${PROJECT_SOURCE_DIR}|-DBMDS_CODEGEN_EXECUTABLE=$<TARGET_FILE:bmds>")
+
+# The Debian package, unpacked into a folder (no root, nothing installed on the machine), and
+# the consumer built against it.
+add_test(NAME package_deb
+  COMMAND ${CMAKE_COMMAND} ${_trees} -DCPACK=${CMAKE_CPACK_COMMAND} -DOUT=${_dir}/deb
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.cmake)
+set_tests_properties(package_deb PROPERTIES FIXTURES_SETUP bmds_deb LABELS package
+                                            SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 300)
+bmds_add_consumer_test(consumer_from_deb_matches_firmware_example
+  -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-deb -DPREFIX=${_dir}/deb/root/usr)
+set_tests_properties(consumer_from_deb_matches_firmware_example PROPERTIES
+                     FIXTURES_REQUIRED bmds_deb)
