@@ -121,6 +121,12 @@ if(TARGET bmds)
   set_tests_properties(bmds_version_is_project_version PROPERTIES
     PASS_REGULAR_EXPRESSION "^bmds ${_version_regex}\n$")
 
+  add_test(NAME bmds_plot_draws_model_demos_and_key COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plot_out
+    -DMODEL=${BMDS_TEST_DATA_DIR}/example_trained.json
+    -DMODEL_6D=${BMDS_TEST_DATA_DIR}/chain_d6_k15.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_plot_cli.cmake)
+
   set(_cli ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_codegen_cli.cmake)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
   add_test(NAME codegen_cli_matches_golden COMMAND ${CMAKE_COMMAND}

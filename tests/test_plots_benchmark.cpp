@@ -79,6 +79,13 @@ TEST_CASE("plot_shape writes a non-empty PNG and SVG through gnuplot") {
   CHECK(svg.find("<svg") != std::string::npos);
   CHECK(svg.find("GMR-EM") != std::string::npos);
   CHECK(svg.find("<path") != std::string::npos);
+  // The key names what the panels draw, and the axes are labelled.
+  for (const char* text : {"demonstrations", "reproductions from the demos",
+                           "from perturbed starts", "streamlines of the field", ">x1<", ">x2<"}) {
+    INFO(text);
+    CHECK(svg.find(text) != std::string::npos);
+  }
+  CHECK(svg.find("domain D") == std::string::npos);  // no BM panel: no domain in the key
   // Streamlines exist for the dynamical system only, not for the (phase-driven) DMP.
   CHECK(fs::file_size(dir / "Arcs" / "stream_GMR_EM.dat") > 0);
   CHECK_FALSE(fs::exists(dir / "Arcs" / "stream_DMP.dat"));

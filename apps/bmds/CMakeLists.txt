@@ -8,6 +8,7 @@ add_executable(bmds
   train_command.cpp
   verify_command.cpp
   benchmark_command.cpp
+  plot_command.cpp
 )
 target_link_libraries(bmds PRIVATE bmds::trainer bmds::codegen bmds::evaluation CLI11::CLI11 bmds::warnings)
 target_compile_definitions(bmds PRIVATE BMDS_VERSION_STRING="${PROJECT_VERSION}")

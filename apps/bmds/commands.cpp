@@ -7,6 +7,7 @@ void add_example_command(CLI::App& app, Commands& commands);
 void add_codegen_command(CLI::App& app, Commands& commands);
 void add_verify_command(CLI::App& app, Commands& commands);
 void add_benchmark_command(CLI::App& app, Commands& commands);
+void add_plot_command(CLI::App& app, Commands& commands);
 
 void register_commands(CLI::App& app, Commands& commands) {
   add_train_command(app, commands);
@@ -14,6 +15,7 @@ void register_commands(CLI::App& app, Commands& commands) {
   add_codegen_command(app, commands);
   add_verify_command(app, commands);
   add_benchmark_command(app, commands);
+  add_plot_command(app, commands);
 }
 
 }  // namespace bmds::app

@@ -1,5 +1,6 @@
 #include "bmds/evaluation/plots.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -76,29 +77,121 @@ void write_streamlines(const MotionModel& m, const Box& box, std::ostringstream&
   }
 }
 
+constexpr int kPanelPx = 560;          // a shape's figure: panels big enough to read
+constexpr int kOverviewPanelPx = 300;  // the overview of all shapes
+
+// What a panel shows; the key lists exactly these.
+struct PanelContent {
+  bool demos = false;       ///< demonstrations and roll-outs from their (perturbed) starts
+  bool streamlines = true;  ///< the model is a dynamical system: its field as streamlines
+  bool domain = false;      ///< the domain D of Eq. 4 (BM)
+};
+
+// Line styles shared by the panels and the key (set in kPreamble).
+const char* kPreamble =
+    "set style line 1 lc rgb 'black' lw 2\n"         // demonstrations
+    "set style line 2 lc rgb '#d62728' lw 1.5\n"     // roll-outs from the demos' starts
+    "set style line 3 lc rgb '#1f77b4' lw 1.2\n"     // roll-outs from perturbed starts
+    "set style line 4 lc rgb '#a8a8a8' lw 0.8\n"     // streamlines
+    "set style line 5 lc rgb 'black' pt 7 ps 1.2\n"  // the target
+    "set palette defined (0 'white', 1 '#d9e6f2')\nset cbrange [0:1]\nunset colorbox\n"
+    "unset key\nset size ratio -1\nset xlabel 'x1'\nset ylabel 'x2'\n";
+
 // One panel's plot commands (title set by the caller), with paths relative to the plot folder.
 std::string panel_script(const std::string& prefix, const std::string& tag, const Box& box,
-                         bool autonomous, bool domain) {
+                         const PanelContent& content) {
   std::ostringstream gp;
   gp << "set xrange [" << box.min[0] << ":" << box.max[0] << "]\n";
   gp << "set yrange [" << box.min[1] << ":" << box.max[1] << "]\n";
   gp << "plot ";
-  if (domain) gp << "'" << prefix << "domain_" << tag << ".dat' with image, \\\n  ";
-  if (autonomous) {
-    gp << "'" << prefix << "stream_" << tag << ".dat' with lines lc rgb '#a8a8a8' lw 0.8, \\\n  ";
+  if (content.domain) gp << "'" << prefix << "domain_" << tag << ".dat' with image, \\\n  ";
+  if (content.streamlines) {
+    gp << "'" << prefix << "stream_" << tag << ".dat' with lines ls 4, \\\n  ";
     gp << "'" << prefix << "arrow_" << tag
-       << ".dat' with vectors head filled size screen 0.006,20 lc rgb '#a8a8a8', \\\n  ";
+       << ".dat' with vectors head filled size screen 0.006,20 ls 4, \\\n  ";
   }
-  gp << "'" << prefix << "demos.dat' with lines lc rgb 'black' lw 2, \\\n  ";
-  gp << "'" << prefix << "roll_" << tag << ".dat' with lines lc rgb '#d62728' lw 1.5, \\\n  ";
-  gp << "'" << prefix << "pert_" << tag << ".dat' with lines lc rgb '#1f77b4' lw 1.2, \\\n  ";
-  gp << "'" << prefix << "target.dat' with points pt 7 ps 1 lc rgb 'black'\n";
+  if (content.demos) {
+    gp << "'" << prefix << "demos.dat' with lines ls 1, \\\n  ";
+    gp << "'" << prefix << "roll_" << tag << ".dat' with lines ls 2, \\\n  ";
+    gp << "'" << prefix << "pert_" << tag << ".dat' with lines ls 3, \\\n  ";
+  }
+  gp << "'" << prefix << "target.dat' with points ls 5\n";
   return gp.str();
 }
 
-const char* kPreamble =
-    "unset key\nset size ratio -1\nset palette defined (0 'white', 1 '#d9e6f2')\n"
-    "set cbrange [0:1]\nunset colorbox\nset tics font ',7'\n";
+// The key: an empty plot in the strip at the bottom whose entries name the panels' elements.
+int key_entries(const PanelContent& content) {
+  return 1 + (content.demos ? 3 : 0) + (content.streamlines ? 1 : 0) + (content.domain ? 1 : 0);
+}
+
+// The key: an empty plot in the strip at the bottom whose entries name the panels' elements.
+std::string key_script(const PanelContent& content, double height) {
+  std::ostringstream gp;
+  gp << "set origin 0,0\nset size 1," << height << "\nset size noratio\nunset border\n"
+     << "unset tics\nunset xlabel\nunset ylabel\nunset title\nset xrange [0:1]\n"
+     << "set yrange [0:1]\nset key center center horizontal Left reverse width 2\nplot ";
+  if (content.demos) {
+    gp << "NaN with lines ls 1 title 'demonstrations', "
+       << "NaN with lines ls 2 title 'reproductions from the demos'' starts', "
+       << "NaN with lines ls 3 title 'from perturbed starts', ";
+  }
+  if (content.streamlines) gp << "NaN with lines ls 4 title 'streamlines of the field', ";
+  if (content.domain) {
+    gp << "NaN with boxes fill solid lc rgb '#d9e6f2' title 'domain D (Eq. 4)', ";
+  }
+  gp << "NaN with points ls 5 title 'target'\n";
+  return gp.str();
+}
+
+// Panels of panel_w x panel_h pixels in `cols` columns under a title strip, above a key strip
+// (two columns of entries when the figure is wide enough, else one): the multiplot body,
+// placed by screen coordinates, and the figure's size.
+struct Figure {
+  std::string body;
+  int width = 0, height = 0;
+};
+
+struct Grid {
+  int cols = 1;
+  int panel_w = 0, panel_h = 0;
+};
+
+Figure layout(const std::string& title, const std::vector<std::string>& panels,
+              const PanelContent& key, Grid grid, const std::string& panel_settings = "") {
+  const int n = std::max<int>(1, static_cast<int>(panels.size()));
+  const int cols = std::min(grid.cols, n);
+  const int rows = (n + cols - 1) / cols;
+  Figure f;
+  f.width = cols * grid.panel_w;
+  const int key_cols = f.width >= 1000 ? 2 : 1;  // gnuplot's estimate of the text widths
+  const int title_px = 50, key_px = 16 + 20 * ((key_entries(key) + key_cols - 1) / key_cols);
+  f.height = title_px + rows * grid.panel_h + key_px;
+  const double w = f.width, h = f.height;
+  std::ostringstream gp;
+  gp << kPreamble << panel_settings << "set multiplot title '" << title << "' font ',14'\n";
+  for (size_t i = 0; i < panels.size(); ++i) {
+    const int row = static_cast<int>(i) / cols, col = static_cast<int>(i) % cols;
+    gp << "set origin " << col * grid.panel_w / w << ","
+       << (key_px + (rows - 1 - row) * grid.panel_h) / h << "\nset size " << grid.panel_w / w << ","
+       << grid.panel_h / h << "\n"
+       << panels[i];
+  }
+  gp << key_script(key, key_px / h) << "unset multiplot\n";
+  f.body = gp.str();
+  return f;
+}
+
+// A shape's panels: up to two columns, one wide panel alone; the height follows the box's
+// aspect ratio (equal units on both axes) plus the room of tics, labels and the panel title.
+Grid shape_grid(const Box& box, size_t panels) {
+  Grid grid;
+  grid.cols = 2;
+  grid.panel_w = panels == 1 ? 800 : kPanelPx;
+  const Eigen::VectorXd span = box.max - box.min;
+  const double aspect = std::clamp(span[1] / span[0], 0.5, 1.5);
+  grid.panel_h = static_cast<int>((grid.panel_w - 110) * aspect) + 100;
+  return grid;
+}
 
 void run_gnuplot(const fs::path& dir, const std::string& script) {
   const std::string cmd =
@@ -110,33 +203,19 @@ void run_gnuplot(const fs::path& dir, const std::string& script) {
   }
 }
 
-std::string terminals(const std::string& stem, int width, int height, const std::string& body) {
+std::string terminals(const std::string& stem, const Figure& figure) {
   std::ostringstream gp;
-  gp << "set terminal pngcairo noenhanced size " << width << "," << height << " font ',9'\n"
-     << "set output '" << stem << ".png'\n"
-     << body << "set output\n"
-     << "set terminal svg noenhanced size " << width << "," << height << " font ',9'\n"
-     << "set output '" << stem << ".svg'\n"
-     << body << "set output\n";
+  for (const char* terminal : {"pngcairo", "svg"}) {
+    gp << "set terminal " << terminal << " noenhanced size " << figure.width << "," << figure.height
+       << " font ',11'\n"
+       << "set output '" << stem << (terminal[0] == 'p' ? ".png" : ".svg") << "'\n"
+       << figure.body << "set output\n";
+  }
   return gp.str();
 }
 
-}  // namespace
-
-void plot_shape(const std::string& dir_name, const ShapePlot& plot) {
-  if (plot.target.size() != 2) throw std::invalid_argument("plots: 2-D models only");
-  const fs::path dir(dir_name);
-  const fs::path data = dir / plot.shape;
-  fs::create_directories(data);
-  const std::string prefix = plot.shape + "/";
-  {
-    std::ostringstream demos;
-    for (const auto& d : plot.demos) append_path(demos, d.pos);
-    write_text(data / "demos.dat", demos.str());
-    write_text(data / "target.dat",
-               std::to_string(plot.target[0]) + " " + std::to_string(plot.target[1]) + "\n");
-  }
-  // Perturbed starts: each demo start moved by up to 15% of the box size (same for all methods).
+// Perturbed starts: each demo start moved by up to 15% of the box size (same for all methods).
+std::vector<Eigen::VectorXd> perturbed_starts(const ShapePlot& plot) {
   std::mt19937_64 rng(plot.seed);
   std::vector<Eigen::VectorXd> perturbed;
   const Eigen::VectorXd span = plot.box.max - plot.box.min;
@@ -147,45 +226,84 @@ void plot_shape(const std::string& dir_name, const ShapePlot& plot) {
     }
     perturbed.push_back(s);
   }
-  const RolloutOptions ro = plot_rollout(plot);
-  std::ostringstream body;
-  body << kPreamble << "set multiplot layout 1," << plot.models.size() << " title '" << plot.shape
-       << "'\n";
-  for (const MotionModel* m : plot.models) {
-    const std::string tag = tag_of(m->name());
+  return perturbed;
+}
+
+// The domain D of Eq. 4 on a 120 x 120 grid over the box: 1 inside, 0 outside.
+std::string domain_grid(const BmModel& bm, const Box& box) {
+  std::ostringstream dom;
+  const Eigen::VectorXd span = box.max - box.min;
+  const int n = 120;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d x(box.min[0] + span[0] * (i + 0.5) / n,
+                              box.min[1] + span[1] * (j + 0.5) / n);
+      dom << x[0] << " " << x[1] << " " << (bm.in_domain(x) ? 1 : 0) << "\n";
+    }
+    dom << "\n";
+  }
+  return dom.str();
+}
+
+// Writes one model's data files (<tag> in their names) into `data`; returns what they hold.
+PanelContent write_panel_data(const MotionModel& m, const ShapePlot& plot,
+                              const std::vector<Eigen::VectorXd>& perturbed, const fs::path& data,
+                              const std::string& tag) {
+  PanelContent content;
+  content.demos = !plot.demos.empty();
+  content.streamlines = m.is_autonomous();
+  if (content.demos) {
+    const RolloutOptions ro = plot_rollout(plot);
     std::ostringstream roll, pert;
-    for (const auto& d : plot.demos) append_path(roll, m->rollout(d.pos.col(0), ro).pos);
-    for (const auto& s : perturbed) append_path(pert, m->rollout(s, ro).pos);
+    for (const auto& d : plot.demos) append_path(roll, m.rollout(d.pos.col(0), ro).pos);
+    for (const auto& s : perturbed) append_path(pert, m.rollout(s, ro).pos);
     write_text(data / ("roll_" + tag + ".dat"), roll.str());
     write_text(data / ("pert_" + tag + ".dat"), pert.str());
-    if (m->is_autonomous()) {
-      std::ostringstream lines, arrows;
-      write_streamlines(*m, plot.box, lines, arrows);
-      write_text(data / ("stream_" + tag + ".dat"), lines.str());
-      write_text(data / ("arrow_" + tag + ".dat"), arrows.str());
-    }
-    const auto* bm = dynamic_cast<const BmModel*>(m);
-    if (bm != nullptr) {  // the domain D of Eq. 4, shaded
-      std::ostringstream dom;
-      const int n = 120;
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          const Eigen::Vector2d x(plot.box.min[0] + span[0] * (i + 0.5) / n,
-                                  plot.box.min[1] + span[1] * (j + 0.5) / n);
-          dom << x[0] << " " << x[1] << " " << (bm->in_domain(x) ? 1 : 0) << "\n";
-        }
-        dom << "\n";
-      }
-      write_text(data / ("domain_" + tag + ".dat"), dom.str());
-    }
-    const std::string panel =
-        panel_script(prefix, tag, plot.box, m->is_autonomous(), bm != nullptr);
-    write_text(data / ("panel_" + tag + ".gp"), panel);
-    body << "set title '" << m->name() << "'\n" << panel;
   }
-  body << "unset multiplot\n";
-  const int n = static_cast<int>(std::max<size_t>(plot.models.size(), 1));
-  write_text(dir / (plot.shape + ".gp"), terminals(plot.shape, 360 * n, 400, body.str()));
+  if (content.streamlines) {
+    std::ostringstream lines, arrows;
+    write_streamlines(m, plot.box, lines, arrows);
+    write_text(data / ("stream_" + tag + ".dat"), lines.str());
+    write_text(data / ("arrow_" + tag + ".dat"), arrows.str());
+  }
+  if (const auto* bm = dynamic_cast<const BmModel*>(&m)) {
+    content.domain = true;
+    write_text(data / ("domain_" + tag + ".dat"), domain_grid(*bm, plot.box));
+  }
+  return content;
+}
+
+}  // namespace
+
+void plot_shape(const std::string& dir_name, const ShapePlot& plot) {
+  if (plot.target.size() != 2) throw std::invalid_argument("plots: 2-D models only");
+  const fs::path dir(dir_name);
+  const fs::path data = dir / plot.shape;
+  fs::create_directories(data);
+  {
+    std::ostringstream demos;
+    for (const auto& d : plot.demos) append_path(demos, d.pos);
+    write_text(data / "demos.dat", demos.str());
+    write_text(data / "target.dat",
+               std::to_string(plot.target[0]) + " " + std::to_string(plot.target[1]) + "\n");
+  }
+  const std::vector<Eigen::VectorXd> perturbed = perturbed_starts(plot);
+  std::vector<std::string> panels;
+  PanelContent key;
+  key.streamlines = false;
+  for (const MotionModel* m : plot.models) {
+    const std::string tag = tag_of(m->name());
+    const PanelContent content = write_panel_data(*m, plot, perturbed, data, tag);
+    const std::string panel = panel_script(plot.shape + "/", tag, plot.box, content);
+    write_text(data / ("panel_" + tag + ".gp"), panel);
+    panels.push_back("set title '" + m->name() + "'\n" + panel);
+    key.demos = key.demos || content.demos;
+    key.streamlines = key.streamlines || content.streamlines;
+    key.domain = key.domain || content.domain;
+  }
+  const Figure figure = layout(plot.title.empty() ? plot.shape : plot.title, panels, key,
+                               shape_grid(plot.box, panels.size()));
+  write_text(dir / (plot.shape + ".gp"), terminals(plot.shape, figure));
   run_gnuplot(dir, plot.shape + ".gp");
 }
 
@@ -193,24 +311,27 @@ void plot_overview(const std::string& dir_name, const std::vector<std::string>& 
                    const std::string& method) {
   const fs::path dir(dir_name);
   const std::string tag = tag_of(method);
-  const int cols = std::min<int>(6, static_cast<int>(shapes.size()));
-  const int rows = (static_cast<int>(shapes.size()) + cols - 1) / cols;
-  std::ostringstream body;
-  body << kPreamble << "set multiplot layout " << rows << "," << cols << " title '" << method
-       << " on LASA - streamlines, domain D (shaded), demonstrations (black), roll-outs from "
-          "the demo starts (red) and perturbed starts (blue)'\n";
+  std::vector<std::string> panels;
+  PanelContent key;
+  key.streamlines = false;
   for (const auto& shape : shapes) {
     const std::string panel = shape + "/panel_" + tag + ".gp";
     if (fs::exists(dir / panel)) {
-      body << "set title '" << shape << "'\nload '" << panel << "'\n";
+      panels.push_back("set title '" + shape + "'\nload '" + panel + "'\n");
+      key.demos = key.demos || fs::file_size(dir / shape / "demos.dat") > 0;
+      key.streamlines = key.streamlines || fs::exists(dir / shape / ("stream_" + tag + ".dat"));
+      key.domain = key.domain || fs::exists(dir / shape / ("domain_" + tag + ".dat"));
     } else {  // the method has no model for this shape (e.g. training failed): an empty cell
-      body << "set title '" << shape << " (no " << method << " model)'\nset xrange [0:1]\n"
-           << "set yrange [0:1]\nplot 2 with lines\n";
+      panels.push_back("set title '" + shape + " (no " + method +
+                       " model)'\nset xrange [0:1]\nset yrange [0:1]\nplot 2 with lines\n");
     }
   }
-  body << "unset multiplot\n";
+  // Small panels: smaller tics, no axis labels (the shape figures have them).
+  const Figure figure =
+      layout(method + " on LASA", panels, key, {6, kOverviewPanelPx, kOverviewPanelPx},
+             "set tics font ',8'\nunset xlabel\nunset ylabel\n");
   const std::string stem = "overview_" + tag;
-  write_text(dir / (stem + ".gp"), terminals(stem, 300 * cols, 300 * rows + 40, body.str()));
+  write_text(dir / (stem + ".gp"), terminals(stem, figure));
   run_gnuplot(dir, stem + ".gp");
 }
 
