@@ -14,11 +14,12 @@ add_library(bmds_model STATIC
   src/validate_model.cpp
 )
 add_library(bmds::model ALIAS bmds_model)
-target_include_directories(bmds_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(bmds_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:include>)
 # PUBLIC bmds::deterministic: the packed view is evaluated with the same arithmetic as the
 # deterministic generated build, and every translation unit of a binary must see the same
 # Eigen configuration (EIGEN_DONT_VECTORIZE changes Eigen's aligned allocation).
 target_link_libraries(bmds_model
   PUBLIC bmds::runtime bmds::deterministic Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE bmds::warnings)
+  PRIVATE $<BUILD_INTERFACE:bmds::warnings>)  # our warnings are not installed (packaging/)
 target_compile_features(bmds_model PUBLIC cxx_std_17)

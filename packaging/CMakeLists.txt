@@ -16,6 +16,15 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/bmds
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bmdsTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR})
 
+# The component `model` (find_package(bmds 0.2 CONFIG REQUIRED COMPONENTS model)): the model
+# file's reader/writer, validator and packed view, for host programs that load models at run
+# time. Built for the host only; a separate export set keeps nlohmann-json out of cross builds.
+set_target_properties(bmds_model PROPERTIES EXPORT_NAME model)
+install(TARGETS bmds_model EXPORT bmdsModelTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/include/bmds
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT bmdsModelTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR})
+
 configure_package_config_file(bmdsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfig.cmake
                               INSTALL_DESTINATION ${BMDS_INSTALL_CMAKEDIR})
 # 0.x: a minor release may change the model format or the API, so 0.2 accepts 0.2.* only.

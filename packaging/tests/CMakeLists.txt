@@ -47,3 +47,10 @@ bmds_add_consumer_test(consumer_from_deb_matches_firmware_example
   -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-deb -DPREFIX=${_dir}/deb/root/usr)
 set_tests_properties(consumer_from_deb_matches_firmware_example PROPERTIES
                      FIXTURES_REQUIRED bmds_deb)
+
+add_test(NAME package_model_component
+  COMMAND ${CMAKE_COMMAND} -DPREFIX=${_dir}/prefix -DBUILD=${_dir}/model-component
+          -DMODEL=${_consumer}/arm.json -DTOOLCHAIN=${_m4f}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/model_component_test.cmake)
+set_tests_properties(package_model_component PROPERTIES FIXTURES_REQUIRED bmds_prefix
+                                                        LABELS package TIMEOUT 300)

@@ -7,7 +7,9 @@ function(bmds_check_installed_tree root version)
                 include/bmds/runtime/fingerprint.hpp share/cmake/bmds/bmdsConfig.cmake
                 share/cmake/bmds/bmdsConfigVersion.cmake share/cmake/bmds/bmdsTargets.cmake
                 share/cmake/bmds/BmdsModel.cmake share/bmds/examples/consumer/CMakeLists.txt
-                share/bmds/toolchains/arm-none-eabi-cortex-m4f.cmake)
+                share/bmds/toolchains/arm-none-eabi-cortex-m4f.cmake
+                share/cmake/bmds/bmdsModelTargets.cmake include/bmds/model/model_file.hpp
+                lib/libbmds_model.a)
     if(NOT EXISTS ${root}/${_file})
       message(FATAL_ERROR "${root}: ${_file} is missing")
     endif()
@@ -21,7 +23,7 @@ function(bmds_check_installed_tree root version)
 
   # Relocatable: no installed CMake file may name the tree it was built from.
   foreach(_dir ${BMDS_SOURCE_DIR} ${BMDS_BINARY_DIR})
-    foreach(_file bmdsConfig.cmake bmdsTargets.cmake BmdsModel.cmake)
+    foreach(_file bmdsConfig.cmake bmdsTargets.cmake bmdsModelTargets.cmake BmdsModel.cmake)
       file(READ ${root}/share/cmake/bmds/${_file} _text)
       string(FIND "${_text}" "${_dir}" _at)
       if(NOT _at EQUAL -1)
