@@ -1,5 +1,6 @@
 # Code generator: model file -> constexpr C++ header (docs/codegen.md). Offline: may allocate.
 add_library(bmds_codegen STATIC
+  src/checked_header.cpp
   src/float_literal.cpp
   src/generate_header.cpp
 )

@@ -6,12 +6,11 @@
 #include <sstream>
 #include <string>
 
-#include "bmds/codegen/generate_header.hpp"
+#include "bmds/codegen/checked_header.hpp"
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/sha256.hpp"
-#include "bmds/model/validate_model.hpp"
 #include "commands.hpp"
 
 namespace bmds::app {
@@ -40,20 +39,15 @@ int run_codegen(const CodegenArgs& args) {
   model::ValidationOptions validation;
   validation.samples_per_gaussian = args.check_samples;
   validation.strict = args.strict;
-  const auto report = model::validate_model(model, args.model_path, validation);
-
   codegen::HeaderOptions options;
   options.name = args.name;
   options.scalar =
       args.scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
   options.model_sha256 = model::Sha256::hex(bytes);
-  std::string header;
-  try {
-    header = codegen::generate_header(model, options);
-  } catch (const std::invalid_argument& e) {
-    throw model::InputError(args.model_path, 0, "", e.what());
-  }
-  model::write_file_atomically(args.output_path, header);
+  const codegen::CheckedHeader checked =
+      codegen::generate_checked_header(model, args.model_path, options, validation);
+  const model::ValidationReport& report = checked.report;
+  model::write_file_atomically(args.output_path, checked.text);
   if (!report.sampled_summary.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
               << " (the header is written; --strict refuses such a model)\n";
@@ -87,11 +81,7 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--name", args->name,
                   "Model name: the header's namespace (a C++ identifier, e.g. angle)")
       ->required()
-      ->check([](const std::string& name) {
-        return codegen::is_valid_model_name(name)
-                   ? std::string()
-                   : "'" + name + "' is not a C++ identifier that can name a namespace";
-      });
+      ->check([](const std::string& name) { return codegen::model_name_problem(name); });
   cmd->add_option("--scalar", args->scalar,
                   "Scalar type of the header: double, or float (rounded once from double)")
       ->check(CLI::IsMember({"double", "float"}))

@@ -84,7 +84,7 @@ class Reader {
 
 }  // namespace
 
-void write_model_file(const std::string& path, const ModelFile& model) {
+std::string model_file_text(const ModelFile& model) {
   json gaussians = json::array();
   for (const GaussianRecord& g : model.gaussians) {
     gaussians.push_back({{"mu", vector_json(g.mu)},
@@ -99,7 +99,11 @@ void write_model_file(const std::string& path, const ModelFile& model) {
                     {"alpha", model.alpha},   {"delta", model.delta},
                     {"gaussians", gaussians}, {"parameters", model.parameters},
                     {"report", model.report}, {"input", model.input}};
-  write_file_atomically(path, doc.dump(1) + "\n");
+  return doc.dump(1) + "\n";
+}
+
+void write_model_file(const std::string& path, const ModelFile& model) {
+  write_file_atomically(path, model_file_text(model));
 }
 
 ModelFile read_model_file(const std::string& path) {

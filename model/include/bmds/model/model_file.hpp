@@ -35,7 +35,10 @@ struct ModelFile {
   nlohmann::json input = nlohmann::json::object();       ///< input files and their sha256
 };
 
-/// Writes atomically (temp file + rename); numbers round-trip exactly.
+/// The file's bytes: JSON whose numbers round-trip exactly (what write_model_file writes).
+std::string model_file_text(const ModelFile& model);
+
+/// Writes model_file_text atomically (temp file + rename).
 void write_model_file(const std::string& path, const ModelFile& model);
 
 /// Reads and validates the structure (format, version, shapes, finiteness); throws InputError
