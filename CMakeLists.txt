@@ -8,6 +8,7 @@ project(bmds VERSION 0.2.0 LANGUAGES CXX)
 option(BMDS_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(BMDS_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(BMDS_INSTALL "Install rules and the Debian package (packaging/)" ${PROJECT_IS_TOP_LEVEL})
+option(BMDS_BUILD_PYTHON "Build the Python module (python/; pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
 option(BMDS_TEST_PACKAGE "Test the install tree, the consumer example and the Debian package"
        ON)
 option(BMDS_WERROR "Treat warnings in our own code as errors" ON)
@@ -53,6 +54,10 @@ if(BMDS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(toolchains)
+endif()
+
+if(BMDS_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(BMDS_BUILD_BENCHMARKS)

@@ -1,0 +1,225 @@
+// bmds.Model: a model file in memory, evaluated by the runtime's evaluator (bmds::evaluate,
+// bmds::integrate_step over the packed view: the arithmetic of the generated header), written
+// and read in the model file format, and turned into its header as `bmds codegen` does.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "bindings.hpp"
+#include "bmds/codegen/checked_header.hpp"
+#include "bmds/model/input_error.hpp"
+#include "bmds/model/model_file.hpp"
+#include "bmds/model/packed_model.hpp"
+#include "bmds/model/sha256.hpp"
+#include "bmds/model/validate_model.hpp"
+#include "bmds/runtime/integrate.hpp"
+#include "model_handle.hpp"
+
+namespace bmds::python {
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+constexpr py::ssize_t kMaxRolloutSteps = 10'000'000;  // checked before the states are allocated
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw model::InputError(path, 0, "", "cannot open the model file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// The rows of X as states: X is (n, d), or (d,) for one state.
+struct States {
+  const double* data = nullptr;
+  py::ssize_t count = 0;
+  bool single = false;
+};
+
+States states_of(const Array& x, int dim) {
+  States s;
+  s.data = x.data();
+  if (x.ndim() == 1 && x.shape(0) == dim) {
+    s.count = 1;
+    s.single = true;
+  } else if (x.ndim() == 2 && x.shape(1) == dim) {
+    s.count = x.shape(0);
+  } else {
+    throw model::InputError("X", 0, "",
+                            "expected states as an array of shape (n, " + std::to_string(dim) +
+                                ") or (" + std::to_string(dim) + ",)");
+  }
+  return s;
+}
+
+model::PackedState state_at(const States& s, py::ssize_t row, int dim) {
+  model::PackedState xi(dim);
+  for (int i = 0; i < dim; ++i) xi[i] = s.data[row * dim + i];
+  return xi;
+}
+
+[[noreturn]] void not_finite(const char* what, py::ssize_t row) {
+  throw model::InputError(what, 0, "",
+                          "row " + std::to_string(row) + " holds a NaN or an infinity");
+}
+
+// Eq. 10 at every row of X: velocities (same shape as X), regions and D membership.
+py::tuple evaluate(const ModelHandle& h, const Array& x) {
+  const int d = h.file.dim;
+  const States s = states_of(x, d);
+  py::array_t<double> velocity(s.single ? std::vector<py::ssize_t>{d}
+                                        : std::vector<py::ssize_t>{s.count, d});
+  py::array_t<int> region(s.count);
+  py::array_t<bool> in_domain(s.count);
+  double* v = velocity.mutable_data();
+  int* r = region.mutable_data();
+  bool* in = in_domain.mutable_data();
+  const model::PackedView view = h.packed.view();
+  py::ssize_t bad_row = -1;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t n = 0; n < s.count && bad_row < 0; ++n) {
+      const auto e = bmds::evaluate(view, state_at(s, n, d));
+      if (e.status != bmds::Status::kOk) bad_row = n;
+      for (int i = 0; i < d; ++i) v[n * d + i] = e.velocity[i];
+      r[n] = e.region;
+      in[n] = e.in_domain;
+    }
+  }
+  if (bad_row >= 0) not_finite("X", bad_row);
+  if (s.single) return py::make_tuple(velocity, r[0], in[0]);
+  return py::make_tuple(velocity, region, in_domain);
+}
+
+// Explicit Euler (integrate_step) from x0 for `steps` steps of dt: (steps + 1, d) states.
+py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py::ssize_t steps,
+                            double max_speed) {
+  const int d = h.file.dim;
+  const States s = states_of(x0, d);
+  if (!s.single) throw model::InputError("x0", 0, "", "expected one state of d numbers");
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    throw model::InputError("dt", 0, "", "must be a finite number > 0 [s]");
+  }
+  if (steps < 0 || steps > kMaxRolloutSteps) {
+    throw model::InputError("steps", 0, "",
+                            "must be between 0 and " + std::to_string(kMaxRolloutSteps));
+  }
+  if (!(std::isfinite(max_speed) && max_speed >= 0.0)) {
+    throw model::InputError("max_speed", 0, "", "must be a finite number >= 0 (0: no limit)");
+  }
+  py::array_t<double> out({steps + 1, static_cast<py::ssize_t>(d)});
+  double* o = out.mutable_data();
+  model::PackedState xi = state_at(s, 0, d);
+  const model::PackedView view = h.packed.view();
+  bool finite = true;
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t n = 0; n <= steps && finite; ++n) {
+      for (int i = 0; i < d; ++i) o[n * d + i] = xi[i];
+      if (n == steps) break;
+      const auto step = bmds::integrate_step(view, xi, dt, max_speed);
+      finite = step.evaluation.status == bmds::Status::kOk;
+      xi = step.next;
+    }
+  }
+  if (!finite) not_finite("x0", 0);
+  return out;
+}
+
+std::string codegen(const ModelHandle& h, const std::string& name, const std::string& scalar,
+                    int check_samples, bool strict) {
+  const std::string problem = codegen::model_name_problem(name);
+  if (!problem.empty()) throw model::InputError("name", 0, "", problem);
+  if (scalar != "double" && scalar != "float") {
+    throw model::InputError("scalar", 0, "", "'" + scalar + "' is neither double nor float");
+  }
+  if (check_samples < 0) throw model::InputError("check_samples", 0, "", "must be >= 0");
+  model::ValidationOptions validation;
+  validation.samples_per_gaussian = check_samples;
+  validation.strict = strict;
+  codegen::HeaderOptions options;
+  options.name = name;
+  options.scalar = scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
+  options.model_sha256 = model::Sha256::hex(h.text);
+  codegen::CheckedHeader checked;
+  {
+    py::gil_scoped_release release;
+    checked = codegen::generate_checked_header(h.file, h.origin, options, validation);
+  }
+  if (!checked.report.sampled_summary.empty()) {
+    const std::string warning = h.origin + ": " + checked.report.sampled_summary +
+                                " (the header is returned; strict=True refuses such a model)";
+    py::module_::import("warnings").attr("warn")(warning);
+  }
+  return checked.text;
+}
+
+}  // namespace
+
+ModelHandle::ModelHandle(model::ModelFile model, std::string bytes, std::string where)
+    : file(std::move(model)), text(std::move(bytes)), origin(std::move(where)) {
+  model::ValidationOptions structure;  // the structural checks only; codegen samples
+  structure.samples_per_gaussian = 0;
+  model::validate_model(file, origin, structure);
+  packed = model::pack_model(file.target, file.gaussians, file.delta);
+}
+
+ModelHandle ModelHandle::load(const std::string& path) {
+  std::string bytes = read_bytes(path);
+  return ModelHandle(model::read_model_file(path), std::move(bytes), path);
+}
+
+void add_model(py::module_& m) {
+  py::class_<ModelHandle>(
+      m, "Model", "A trained BM model (the bmds-model file), evaluated by the runtime's evaluator.")
+      .def_static("load", &ModelHandle::load, py::arg("path"),
+                  "Reads a model file (written by `bmds train` or Model.save).")
+      .def(
+          "save",
+          [](ModelHandle& h, const std::string& path) {
+            model::write_model_file(path, h.file);
+            h.text = model::model_file_text(h.file);
+            h.origin = path;
+          },
+          py::arg("path"), "Writes the model file (atomically), as `bmds train -o` does.")
+      .def_property_readonly("dim", [](const ModelHandle& h) { return h.file.dim; })
+      .def_property_readonly("num_gaussians",
+                             [](const ModelHandle& h) { return h.packed.num_gaussians; })
+      .def_property_readonly("target",
+                             [](const ModelHandle& h) { return Eigen::VectorXd(h.file.target); })
+      .def_property_readonly("alpha", [](const ModelHandle& h) { return h.file.alpha; })
+      .def_property_readonly("delta", [](const ModelHandle& h) { return h.file.delta; })
+      .def_property_readonly(
+          "report", [](const ModelHandle& h) { return to_python(h.file.report.dump()); },
+          "the training report, as in the model file")
+      .def_property_readonly(
+          "parameters", [](const ModelHandle& h) { return to_python(h.file.parameters.dump()); })
+      .def_property_readonly(
+          "text", [](const ModelHandle& h) { return h.text; },
+          "the model file's text (what save writes)")
+      .def("evaluate", &evaluate, py::arg("X"),
+           "Eq. 10 at each row of X (n x d, or one state of d): (velocities, regions, in_D); "
+           "region k in 1..K, 0 outside D.")
+      .def(
+          "velocity",
+          [](const ModelHandle& h, const Array& x) { return py::object(evaluate(h, x)[0]); },
+          py::arg("X"), "xi_dot = f(xi) (Eq. 10) at each row of X (n x d, or one state of d).")
+      .def("rollout", &rollout, py::arg("x0"), py::arg("dt"), py::arg("steps"),
+           py::arg("max_speed") = 0.0,
+           "Explicit Euler from x0 (integrate_step, as the Stepper does): (steps + 1) x d "
+           "states; |f| limited to max_speed when > 0.")
+      .def("codegen", &codegen, py::arg("name"), py::arg("scalar") = "double",
+           py::arg("check_samples") = 200, py::arg("strict") = false,
+           "The constexpr C++17 header `bmds codegen --name NAME --scalar SCALAR` writes.")
+      .def("__repr__", [](const ModelHandle& h) {
+        return "<bmds.Model " + h.origin + ": d = " + std::to_string(h.file.dim) +
+               ", K = " + std::to_string(h.packed.num_gaussians) + ">";
+      });
+}
+
+}  // namespace bmds::python

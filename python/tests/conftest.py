@@ -1,0 +1,38 @@
+"""Shared fixtures: the tool of this build (to compare with the command line), the source tree's
+test data, the LASA dataset when present. ctest sets the environment (python/CMakeLists.txt)."""
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+SOURCE = pathlib.Path(os.environ["BMDS_SOURCE_DIR"])
+DATA = SOURCE / "tests" / "data"
+GOLDEN = SOURCE / "tests" / "golden"
+FIRMWARE_EXPECTED = SOURCE / "toolchains" / "firmware_example" / "expected_output.txt"
+
+
+def run_cli(*args):
+    """Runs this build's `bmds` with args; returns the CompletedProcess (text)."""
+    return subprocess.run([os.environ["BMDS_EXECUTABLE"], *map(str, args)],
+                          capture_output=True, text=True, check=False)
+
+
+def cli_error(*args):
+    """The message `bmds` prints for a bad input (exit 2), without its 'bmds ...: error: '."""
+    done = run_cli(*args)
+    assert done.returncode == 2, done.stderr
+    line = done.stderr.strip().splitlines()[-1]
+    return line.split("error: ", 1)[1]
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "lasa: needs the LASA dataset (ctest: python_module_lasa)")
+
+
+@pytest.fixture(scope="session")
+def lasa_mat_dir():
+    for root in (os.environ.get("BMDS_LASA_DIR"), os.environ.get("BMDS_LASA_DIR_DEFAULT")):
+        if root and (pathlib.Path(root) / "mat" / "Angle.mat").exists():
+            return pathlib.Path(root) / "mat"
+    pytest.skip("LASA dataset not found (set BMDS_LASA_DIR)")
