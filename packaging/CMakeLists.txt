@@ -1,8 +1,10 @@
 # What ships: `cmake --install` puts the `bmds` tool, the header-only runtime, bm_add_model()
-# and the package config (find_package(bmds)) under a prefix, and `cpack -G DEB` packs the same
-# tree as bmds_<version>_<arch>.deb (docs/packaging.md). Host builds only.
+# and the package config (find_package(bmds)) under a prefix (component bmds), and the Python
+# module (component python); `cpack -G DEB` packs them as bmds_<version>_<arch>.deb and
+# python3-bmds_<version>_<arch>.deb (docs/packaging.md). Host builds only.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME bmds)
 
 # The package config lives in share/: the runtime is architecture-independent, and a cross
 # build (whose library architecture is not the host's) searches share/cmake as well.
@@ -36,6 +38,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/BmdsModel.cmake
         DESTINATION ${BMDS_INSTALL_CMAKEDIR})
+
+# The Python module, where Debian's python3 finds modules under /usr (docs/python.md).
+if(TARGET bmds_python)
+  set(BMDS_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+      "Where the Python module goes, relative to the prefix")
+  install(TARGETS bmds_python LIBRARY DESTINATION ${BMDS_PYTHON_INSTALL_DIR} COMPONENT python)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/python
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/bmds/examples COMPONENT python)
+endif()
 
 # Starting points for a user's own project: the consumer example and the cross toolchains.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/consumer

@@ -20,7 +20,11 @@ pybind11_add_module(bmds_python MODULE NO_EXTRAS  # no LTO: compiled as the rest
   src/demonstrations.cpp
   src/model.cpp
 )
-set_target_properties(bmds_python PROPERTIES OUTPUT_NAME bmds)
+# BMDS_PYTHON_VERSION: the interpreter the module is built for (the Debian package's Depends).
+# BUILD_WITH_INSTALL_RPATH: the module needs no run path (its libraries are the system's), so
+# the installed file is the built one.
+set_target_properties(bmds_python PROPERTIES OUTPUT_NAME bmds BUILD_WITH_INSTALL_RPATH ON
+                      BMDS_PYTHON_VERSION "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
 target_link_libraries(bmds_python PRIVATE bmds::trainer bmds::codegen bmds::model bmds::warnings)
 target_compile_definitions(bmds_python PRIVATE BMDS_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -7,6 +7,9 @@ set(_expected ${PROJECT_SOURCE_DIR}/toolchains/firmware_example/expected_output.
 set(_consumer ${PROJECT_SOURCE_DIR}/examples/consumer)
 set(_m4f ${PROJECT_SOURCE_DIR}/toolchains/arm-none-eabi-cortex-m4f.cmake)
 set(_trees -DBMDS_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DBMDS_BINARY_DIR=${PROJECT_BINARY_DIR})
+if(TARGET bmds_python)
+  list(APPEND _trees -DPYTHON=${Python3_EXECUTABLE})
+endif()
 
 add_test(NAME package_install_prefix
   COMMAND ${CMAKE_COMMAND} ${_trees} -DPREFIX=${_dir}/prefix -DVERSION=${PROJECT_VERSION}

@@ -1,9 +1,11 @@
-# `cpack -G DEB` of this build, then the package's checks: its file name and version; its
-# Depends name the package of every shared library the tool needs (dpkg-shlibdeps) and Eigen's
-# headers, and apt can resolve them on this Debian (apt-get --simulate: nothing is installed);
-# its files, unpacked with dpkg-deb -x into OUT/root, pass the installed tree's checks. The
+# `cpack -G DEB` of this build, then the packages' checks: bmds and (when the module is built)
+# python3-bmds, each with its file name and version; their Depends name the package of every
+# shared library their binaries need (dpkg-shlibdeps), and the headers and interpreter they
+# need; apt can resolve them on this Debian (apt-get --simulate: nothing is installed); their
+# files, unpacked with dpkg-deb -x into OUT/root, pass the installed tree's checks. The
 # consumer test that follows builds against OUT/root/usr.
 # -DBMDS_BINARY_DIR=<build> -DBMDS_SOURCE_DIR=<source> -DCPACK=<cpack> -DOUT=<dir> -DVERSION=
+# [-DPYTHON=<interpreter>: the python3-bmds package is expected and its module imported]
 cmake_minimum_required(VERSION 3.25)
 include(${CMAKE_CURRENT_LIST_DIR}/installed_tree_checks.cmake)
 foreach(_tool dpkg dpkg-deb dpkg-shlibdeps readelf apt-get)
@@ -26,43 +28,69 @@ file(REMOVE_RECURSE ${OUT})
 run_step("cpack" ${CPACK} -G DEB -B ${OUT} --config ${BMDS_BINARY_DIR}/CPackConfig.cmake)
 run_step("dpkg --print-architecture" dpkg --print-architecture)
 string(STRIP "${_out}" _arch)
-set(_deb ${OUT}/bmds_${VERSION}_${_arch}.deb)
-if(NOT EXISTS ${_deb})
-  message(FATAL_ERROR "cpack did not write ${_deb}")
-endif()
 
-run_step("dpkg-deb -f" dpkg-deb -f ${_deb} Package Version Depends)
-if(NOT _out MATCHES "Package: bmds\n" OR NOT _out MATCHES "Version: ${VERSION}\n")
-  message(FATAL_ERROR "${_deb}: wrong name or version:\n${_out}")
-endif()
-string(REGEX MATCH "Depends: [^\n]*" _depends "${_out}")
-string(REGEX REPLACE "^Depends: | \\([^)]*\\)" "" _names "${_depends}")  # names only
-string(REPLACE ", " ";" _names "${_names}")
-if(NOT "libeigen3-dev" IN_LIST _names)
-  message(FATAL_ERROR "${_deb}: Eigen's headers (libeigen3-dev) are not a dependency: ${_depends}")
-endif()
-
-run_step("dpkg-deb -x" dpkg-deb -x ${_deb} ${OUT}/root)
-run_step("readelf -d" readelf -d ${OUT}/root/usr/bin/bmds)
-string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" _needed "${_out}")
-foreach(_entry IN LISTS _needed)
-  string(REGEX REPLACE "Shared library: \\[([^]]+)\\]" "\\1" _lib "${_entry}")
-  # The host architecture's copy (not e.g. libc6-arm64-cross's): "libmatio11:amd64: /usr/..."
-  execute_process(COMMAND dpkg -S "*/${_lib}" OUTPUT_VARIABLE _owners_out)
-  string(REGEX REPLACE "([+.])" "\\\\\\1" _lib_regex "${_lib}")  # libstdc++.so.6
-  string(REGEX MATCH "(^|\n)([^ \n:]+):${_arch}: [^\n]*/${_lib_regex}" _owner "${_owners_out}")
-  set(_owner "${CMAKE_MATCH_2}")
-  if(NOT _owner OR NOT _owner IN_LIST _names)
-    message(FATAL_ERROR "${_deb}: the tool needs ${_lib} (package '${_owner}'), which is not in "
-                        "its ${_depends}")
+# One package: name, version, Depends (`needs`: names that must be there), the libraries of
+# its ELF files (paths relative to the unpacked root), unpacked into OUT/root.
+function(check_package package needs)
+  set(_deb ${OUT}/${package}_${VERSION}_${_arch}.deb)
+  if(NOT EXISTS ${_deb})
+    message(FATAL_ERROR "cpack did not write ${_deb}")
   endif()
-  list(APPEND _owners ${_owner})
-endforeach()
+  run_step("dpkg-deb -f" dpkg-deb -f ${_deb} Package Version Depends)
+  if(NOT _out MATCHES "Package: ${package}\n" OR NOT _out MATCHES "Version: ${VERSION}\n")
+    message(FATAL_ERROR "${_deb}: wrong name or version:\n${_out}")
+  endif()
+  string(REGEX MATCH "Depends: [^\n]*" _depends "${_out}")
+  string(REGEX REPLACE "^Depends: | \\([^)]*\\)" "" _names "${_depends}")  # names only
+  string(REPLACE ", " ";" _names "${_names}")
+  foreach(_need IN LISTS needs)
+    if(NOT _need IN_LIST _names)
+      message(FATAL_ERROR "${_deb}: ${_need} is not a dependency: ${_depends}")
+    endif()
+  endforeach()
+  run_step("dpkg-deb -x" dpkg-deb -x ${_deb} ${OUT}/root)
+  run_step("dpkg-deb -c" dpkg-deb -c ${_deb})
+  string(REGEX MATCHALL "\\./usr/(bin/[^ \n]+|lib/python3/dist-packages/[^ \n]+\\.so)" _elves
+         "${_out}")
+  if(NOT _elves)
+    message(FATAL_ERROR "${_deb}: no program or module inside")
+  endif()
+  set(_owners)
+  foreach(_elf IN LISTS _elves)
+    run_step("readelf -d" readelf -d ${OUT}/root/${_elf})
+    string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" _needed "${_out}")
+    foreach(_entry IN LISTS _needed)
+      string(REGEX REPLACE "Shared library: \\[([^]]+)\\]" "\\1" _lib "${_entry}")
+      # The host architecture's copy (not e.g. libc6-arm64-cross's): "libmatio11:amd64: /usr/..."
+      execute_process(COMMAND dpkg -S "*/${_lib}" OUTPUT_VARIABLE _owners_out)
+      string(REGEX REPLACE "([+.])" "\\\\\\1" _lib_regex "${_lib}")  # libstdc++.so.6
+      string(REGEX MATCH "(^|\n)([^ \n:]+):${_arch}: [^\n]*/${_lib_regex}" _owner
+             "${_owners_out}")
+      set(_owner "${CMAKE_MATCH_2}")
+      if(NOT _owner OR NOT _owner IN_LIST _names)
+        message(FATAL_ERROR "${_deb}: ${_elf} needs ${_lib} (package '${_owner}'), which is not "
+                            "in its ${_depends}")
+      endif()
+      list(APPEND _owners ${_owner})
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES _owners)
+  message("${_deb}: ${_depends}; the libraries of ${_elves} come from ${_owners}")
+  set(_debs ${_debs} ${_deb} PARENT_SCOPE)
+endfunction()
 
-run_step("apt-get --simulate install" apt-get --simulate install ${_deb})
-if(NOT _out MATCHES "Inst bmds ")
-  message(FATAL_ERROR "apt-get --simulate install ${_deb} would not install it:\n${_out}")
+set(_debs)
+check_package(bmds "libeigen3-dev;nlohmann-json3-dev")
+if(PYTHON)
+  check_package(python3-bmds "python3;python3-numpy")
 endif()
-
+run_step("apt-get --simulate install" apt-get --simulate install ${_debs})
+foreach(_deb IN LISTS _debs)
+  get_filename_component(_name ${_deb} NAME)
+  string(REGEX REPLACE "_.*" "" _name ${_name})
+  if(NOT _out MATCHES "Inst ${_name} ")
+    message(FATAL_ERROR "apt-get --simulate install ${_debs} would not install ${_name}:\n${_out}")
+  endif()
+endforeach()
+message("apt resolves the dependencies of ${_debs}")
 bmds_check_installed_tree(${OUT}/root/usr ${VERSION})
-message("${_deb}: ${_depends}; the tool's libraries come from ${_owners}; apt resolves them")

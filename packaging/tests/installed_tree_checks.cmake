@@ -72,4 +72,17 @@ function(bmds_check_installed_tree root version)
   endforeach()
   message("${root}: complete, bmds --version = ${version}, relocatable; the version file takes "
           "${_minor} and ${version} (also 32-bit) and refuses ${_refused}")
+
+  # The Python module (PYTHON set: it is built): importable from the tree, the same version.
+  if(PYTHON)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${root}/lib/python3/dist-packages
+                            PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c
+                            "import bmds; print(bmds.__version__, bmds.__file__)"
+                    OUTPUT_VARIABLE _out ERROR_VARIABLE _err RESULT_VARIABLE _rc)
+    if(NOT _rc STREQUAL "0" OR NOT _out MATCHES "^${version} ${root}/lib/python3/dist-packages/")
+      message(FATAL_ERROR "the installed module does not import as version ${version} from "
+                          "${root}: ${_out}${_err}")
+    endif()
+    message("${root}: import bmds gives ${_out}")
+  endif()
 endfunction()
