@@ -10,6 +10,9 @@
 # target (host tool, target runtime); ctest runs the ELF under qemu-system-arm.
 cmake_minimum_required(VERSION 3.25)
 project(bmds_consumer LANGUAGES CXX)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
 
 find_package(bmds 0.2 CONFIG REQUIRED)
 

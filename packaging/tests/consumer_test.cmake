@@ -9,7 +9,7 @@
 #   [-DCONTROL_WITHOUT_DETERMINISTIC=ON: build a copy of SOURCE without bmds::deterministic;
 #    its output must then differ (with FMA on the target): the comparison sees one ulp]
 cmake_minimum_required(VERSION 3.25)
-set(_args -G Ninja -DCMAKE_BUILD_TYPE=Release)
+set(_args -G Ninja)  # the build type: the consumer's default, as README's commands use it
 if(PREFIX)
   list(APPEND _args -DCMAKE_PREFIX_PATH=${PREFIX})
 endif()
