@@ -45,7 +45,7 @@ target_link_libraries(bmds_test_fixtures PUBLIC bmds::model PRIVATE bmds::warnin
 add_executable(make_fixture_model support/make_fixture_model.cpp)
 target_link_libraries(make_fixture_model PRIVATE bmds_test_fixtures bmds::warnings)
 
-# Code generator and runtime (issue 3). The golden headers under golden/ are the generator's
+# Code generator and runtime. The golden headers under golden/ are the generator's
 # committed output; test_codegen_drift regenerates them and byte-compares.
 set(BMDS_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(BMDS_GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR}/golden)

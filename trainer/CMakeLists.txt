@@ -30,8 +30,8 @@ add_library(bmds::trainer ALIAS bmds_trainer)
 target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # PUBLIC bmds::deterministic: every translation unit of a binary must see the same Eigen
 # configuration (EIGEN_DONT_VECTORIZE changes Eigen's aligned allocation, so mixing them frees
-# with the wrong allocator: ASan caught it), and the trainer must evaluate the model with the
-# same arithmetic as the deterministic generated build it certifies.
+# with the wrong allocator), and the trainer must evaluate the model with the same arithmetic as
+# the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
   PUBLIC bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
   PRIVATE bmds::warnings ZLIB::ZLIB)

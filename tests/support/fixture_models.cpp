@@ -41,7 +41,7 @@ model::GaussianRecord assemble(const VectorXd& mu_x, const VectorXd& mu_v, const
 }
 
 // G^1 at the target, its bias chosen so that the pair (G^1, G^2) blends to 0 at 0 (condition
-// (a), issue 2 item 5): B^1 = mu_v^1 = -(N(0; mu_x^2, Sxx^2) / N(0; 0, Sxx^1)) B^2.
+// (a), docs/interpretation.md): B^1 = mu_v^1 = -(N(0; mu_x^2, Sxx^2) / N(0; 0, Sxx^1)) B^2.
 void finish_first(model::ModelFile& model, const MatrixXd& sxx1, const MatrixXd& a1) {
   const int d = model.dim;
   const VectorXd zero = VectorXd::Zero(d);
