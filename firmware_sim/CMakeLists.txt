@@ -23,16 +23,20 @@ target_compile_features(bmds_firmware_sim PUBLIC cxx_std_17)
 
 # Programs, with CLI11 (header-only) for their options (tools/tool_cli.hpp). The servo
 # simulator, the controller and the trace checker also run inside the VM (vm/), so they are
-# linked statically there unless a sanitizer is on.
+# linked statically there unless a sanitizer is on. Sanitizer builds have no VM test, so no
+# test runs these four there: they stay out of `all` (buildable by name).
 find_package(CLI11 REQUIRED)
-set(_bmds_fw_static "")
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
-  set(_bmds_fw_static -static)
+set(_bmds_fw_static -static)
+set(_bmds_fw_exclude FALSE)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(_bmds_fw_static "")
+  set(_bmds_fw_exclude TRUE)
 endif()
 foreach(_tool servo_sim can_controller trace_check can_busload)
   add_executable(bmds_${_tool} tools/${_tool}_main.cpp)
   target_link_libraries(bmds_${_tool} PRIVATE bmds::firmware_sim CLI11::CLI11 bmds::warnings)
   target_link_options(bmds_${_tool} PRIVATE ${_bmds_fw_static})
+  set_target_properties(bmds_${_tool} PROPERTIES EXCLUDE_FROM_ALL ${_bmds_fw_exclude})
 endforeach()
 
 
