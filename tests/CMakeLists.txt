@@ -234,7 +234,8 @@ if(TARGET bmds AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME bmds_benchmark_end_to_end COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DLASA_DIR=${BMDS_LASA_DIR} "-DSHAPES=Sine;Worm"
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/benchmark_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_benchmark_cli.cmake)
-  set_tests_properties(bmds_benchmark_end_to_end PROPERTIES LABELS lasa TIMEOUT 300
+  # COST: ctest -j starts the longest tests first (a clean checkout has no timings of its own).
+  set_tests_properties(bmds_benchmark_end_to_end PROPERTIES LABELS lasa TIMEOUT 300 COST 80
                        SKIP_REGULAR_EXPRESSION "LASA dataset not found")
 endif()
 # Formatting: every tracked C/C++ source of ours matches the committed .clang-format.

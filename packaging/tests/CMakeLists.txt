@@ -44,8 +44,9 @@ bmds_add_consumer_test(consumer_fetchcontent_matches_firmware_example
 add_test(NAME package_deb
   COMMAND ${CMAKE_COMMAND} ${_trees} -DCPACK=${CMAKE_CPACK_COMMAND} -DOUT=${_dir}/deb
           -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.cmake)
+# COST: the longest package test (cpack), started first by ctest -j in a clean checkout.
 set_tests_properties(package_deb PROPERTIES FIXTURES_SETUP bmds_deb LABELS package
-                                            SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 300)
+                                            SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 300 COST 100)
 bmds_add_consumer_test(consumer_from_deb_matches_firmware_example
   -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-deb -DPREFIX=${_dir}/deb/root/usr)
 set_tests_properties(consumer_from_deb_matches_firmware_example PROPERTIES
