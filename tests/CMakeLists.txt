@@ -192,10 +192,8 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     COMMAND ${PROJECT_SOURCE_DIR}/firmware_sim/vm/run_vm_tests.sh ${CMAKE_CURRENT_BINARY_DIR}/vm
             ${BMDS_VM_CACHE_DIR} $<TARGET_FILE:bmds_servo_sim> $<TARGET_FILE:bmds_can_controller>
             $<TARGET_FILE:bmds_trace_check>)
-  # Not RUN_SERIAL: the guest runs on bus-paced virtual time, so other tests beside it change
-  # nothing it checks; COST starts it early in a clean checkout (about a minute).
   set_tests_properties(vcan_socketcan_vm PROPERTIES LABELS vcan SKIP_RETURN_CODE 77 TIMEOUT 400
-                       COST 60)
+                       RUN_SERIAL TRUE)
 endif()
 bmds_add_test(test_can_katana_task SOURCES firmware_sim/test_can_katana_task.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_model_field SOURCES firmware_sim/test_can_model_field.cpp LIBS bmds::firmware_sim)
