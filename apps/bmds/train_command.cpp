@@ -11,47 +11,16 @@
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "bmds/trainer/train.hpp"
 #include "commands.hpp"
+#include "train_options.hpp"
 
 namespace bmds::app {
 namespace {
 
-struct TrainOptions {
+struct TrainCommand {
   std::vector<std::string> inputs;
   std::string output;
-  trainer::TrainParameters params;
-  trainer::LoadOptions load;
-  double dt = 0.0;
-  double e_max = 0.0;
-  double b_core = 0.0;
-  const CLI::Option* dt_given = nullptr;  ///< options without a default: set only when given
-  const CLI::Option* e_max_given = nullptr;
-  const CLI::Option* b_core_given = nullptr;
-  bool retry_changed = false;
-  bool never_retry = false;
-  bool no_repair = false;
-  std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all
-  bool quiet = false;
+  TrainOptions options;
 };
-
-// Keeps the demos listed (1-based, in the order of the input files); empty keeps all.
-trainer::Demonstrations select_demos(trainer::Demonstrations all, const std::vector<int>& picks) {
-  if (picks.empty()) return all;
-  if (picks.size() > all.size()) {
-    throw model::InputError("--demos", 0, "",
-                            std::to_string(picks.size()) + " picks, more than the " +
-                                std::to_string(all.size()) + " demonstrations the inputs hold");
-  }
-  trainer::Demonstrations out;
-  for (int pick : picks) {
-    if (pick < 1 || pick > static_cast<int>(all.size())) {
-      throw model::InputError("--demos", 0, "",
-                              "demo " + std::to_string(pick) + " does not exist (the inputs hold " +
-                                  std::to_string(all.size()) + " demonstrations)");
-    }
-    out.push_back(all[static_cast<size_t>(pick - 1)]);
-  }
-  return out;
-}
 
 std::string file_name(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -97,8 +66,7 @@ void print_summary(const trainer::TrainingResult& result, const std::string& out
 }  // namespace
 
 void add_train_command(CLI::App& app, Commands& commands) {
-  auto opt = std::make_shared<TrainOptions>();
-  trainer::TrainParameters& p = opt->params;
+  auto opt = std::make_shared<TrainCommand>();
   CLI::App* cmd = app.add_subcommand(
       "train",
       "Learn a stable DS from demonstrations (.mat LASA files or .csv) with Binary Merging");
@@ -107,79 +75,19 @@ void add_train_command(CLI::App& app, Commands& commands) {
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opt->output, "Model file to write (JSON, bmds-model v1)")
       ->required();
-  cmd->add_option("--samples,-T", p.num_samples, "T: aligned samples per demonstration")
-      ->capture_default_str();
-  cmd->add_option("--restarts,-R", p.restarts,
-                  "Random merge orders tried; the fewest Gaussians win")
-      ->capture_default_str();
-  cmd->add_option("--seed", p.seed, "Seed of the merge order and the check set")
-      ->capture_default_str();
-  opt->e_max_given = cmd->add_option(
-      "--e-max", opt->e_max, "Absolute accuracy bound (default max(0.2, 1.15 x initial e_bar))");
-  auto* retry =
-      cmd->add_flag("--retry-changed", opt->retry_changed,
-                    "Retry a rejected pair once a neighbour of it has merged (default in d <= 2)");
-  cmd->add_flag("--no-retry-changed", opt->never_retry,
-                "Never retry a rejected pair (default in d > 2)")
-      ->excludes(retry);
-  opt->b_core_given =
-      cmd->add_option("--b-core", opt->b_core,
-                      "(b) is required where p >= this x min p over the training points; --alpha's "
-                      "value: everywhere in D (default 1 in d <= 2, alpha in d > 2)");
-  cmd->add_flag("--literal-error", p.literal_error_gate,
-                "Gate on the literal Eq. 3 form (sqrt of the mean)");
-  cmd->add_option("--alpha", p.alpha, "Domain D: delta = alpha x min p over training points")
-      ->capture_default_str();
-  cmd->add_option("--rho-x", p.rho_x, "Sxx regularization (x L) when N > d")->capture_default_str();
-  cmd->add_option("--rho-x-few", p.rho_x_few, "Sxx regularization (x L) when N <= d")
-      ->capture_default_str();
-  cmd->add_option("--rho-v", p.rho_v, "Svv regularization (x v_max)")->capture_default_str();
-  cmd->add_option("--r", p.r, "Weight of the direction term of Eq. 3")->capture_default_str();
-  cmd->add_option("--q", p.q, "Weight of the magnitude term of Eq. 3")->capture_default_str();
-  cmd->add_option("--eps", p.eps, "eps of Eq. 3")->capture_default_str();
-  cmd->add_option("--start-speed", p.start_speed_fraction,
-                  "Drop leading samples slower than this x peak speed")
-      ->capture_default_str();
-  cmd->add_option("--grid", p.grid_per_side, "Check mesh per side (d <= 2)")->capture_default_str();
-  cmd->add_option("--check-points", p.check_points, "Check set size (d > 2)")
-      ->capture_default_str();
-  cmd->add_option("--validation-points", p.validation_points,
-                  "Fresh points for the final validation")
-      ->capture_default_str();
-  opt->dt_given =
-      cmd->add_option("--dt", opt->dt, "Sample period [s] for CSV files without a t column");
-  cmd->add_option("--end-tolerance", opt->load.end_tolerance_rel,
-                  "Demo end points may differ by this x box diagonal")
-      ->capture_default_str();
-  cmd->add_option("--demos", opt->demos,
-                  "Use only these demos (1-based, over all inputs), e.g. --demos 1,2,3")
-      ->delimiter(',');
-  cmd->add_option("--pattern-similarity", p.pattern_similarity,
-                  "Demos whose velocity directions agree less than this (mean cosine) are "
-                  "different patterns: refused")
-      ->capture_default_str();
-  cmd->add_flag("--no-repair", opt->no_repair,
-                "Refuse an initial model that fails a stability condition, as in the paper "
-                "(default: raise the regularization of the Gaussians involved, step by step)");
-  cmd->add_flag("-q,--quiet", opt->quiet, "No progress lines on stderr");
+  add_train_options(*cmd, opt->options);
   cmd->callback([opt, &commands] {
     commands.run = [opt]() -> int {
-      if (opt->dt_given->count() > 0) opt->load.dt = opt->dt;
-      opt->params.repair = !opt->no_repair;
-      if (opt->e_max_given->count() > 0) opt->params.e_max = opt->e_max;
-      if (opt->b_core_given->count() > 0) opt->params.b_core = opt->b_core;
-      if (opt->retry_changed || opt->never_retry) opt->params.context_keys = opt->retry_changed;
       try {
         // Usage and the output are checked before anything is read or trained.
-        trainer::check_parameters(opt->params);
-        trainer::check_load_options(opt->load);
+        resolve_train_options(opt->options);
         model::check_output_path(opt->output, opt->inputs);
-        const trainer::Demonstrations demos =
-            select_demos(trainer::load_demonstrations(opt->inputs, opt->load), opt->demos);
+        const trainer::Demonstrations demos = select_demos(
+            trainer::load_demonstrations(opt->inputs, opt->options.load), opt->options.demos);
         const trainer::ProgressFn progress = [opt](const std::string& line) {
-          if (!opt->quiet) std::cerr << "bmds train: " << line << "\n";
+          if (!opt->options.quiet) std::cerr << "bmds train: " << line << "\n";
         };
-        trainer::TrainingResult result = trainer::train(demos, opt->params, progress);
+        trainer::TrainingResult result = trainer::train(demos, opt->options.params, progress);
         result.model.input = describe_input(opt->inputs);
         model::write_model_file(opt->output, result.model);
         print_summary(result, opt->output);

@@ -14,4 +14,7 @@ void add_train(py::module_& m);           // train(demos, **options)
 /// A JSON value as the Python object json.loads makes of it (dicts, lists, floats exactly).
 py::object to_python(const std::string& json_text);
 
+/// Raises bmds.InputError with exactly this message (e.g. the command line parser's).
+[[noreturn]] void raise_input_error(const std::string& message);
+
 }  // namespace bmds::python

@@ -63,9 +63,12 @@ model::PackedState state_at(const States& s, py::ssize_t row, int dim) {
   return xi;
 }
 
-[[noreturn]] void not_finite(const char* what, py::ssize_t row) {
-  throw model::InputError(what, 0, "",
-                          "row " + std::to_string(row) + " holds a NaN or an infinity");
+// The runtime refused a state (it gives a zero velocity then; Python gets an exception).
+[[noreturn]] void refused(const char* what, py::ssize_t row, bmds::Status status) {
+  const std::string problem = status == bmds::Status::kNonFiniteState
+                                  ? " holds a NaN or an infinity"
+                                  : ": f is not finite there (a state far beyond the model)";
+  throw model::InputError(what, 0, "", "row " + std::to_string(row) + problem);
 }
 
 // Eq. 10 at every row of X: velocities (same shape as X), regions and D membership.
@@ -81,17 +84,21 @@ py::tuple evaluate(const ModelHandle& h, const Array& x) {
   bool* in = in_domain.mutable_data();
   const model::PackedView view = h.packed.view();
   py::ssize_t bad_row = -1;
+  bmds::Status bad_status = bmds::Status::kOk;
   {
     py::gil_scoped_release release;
     for (py::ssize_t n = 0; n < s.count && bad_row < 0; ++n) {
       const auto e = bmds::evaluate(view, state_at(s, n, d));
-      if (e.status != bmds::Status::kOk) bad_row = n;
+      if (e.status != bmds::Status::kOk) {
+        bad_row = n;
+        bad_status = e.status;
+      }
       for (int i = 0; i < d; ++i) v[n * d + i] = e.velocity[i];
       r[n] = e.region;
       in[n] = e.in_domain;
     }
   }
-  if (bad_row >= 0) not_finite("X", bad_row);
+  if (bad_row >= 0) refused("X", bad_row, bad_status);
   if (s.single) return py::make_tuple(velocity, r[0], in[0]);
   return py::make_tuple(velocity, region, in_domain);
 }
@@ -116,18 +123,22 @@ py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py
   double* o = out.mutable_data();
   model::PackedState xi = state_at(s, 0, d);
   const model::PackedView view = h.packed.view();
-  bool finite = true;
+  py::ssize_t bad_step = -1;
+  bmds::Status bad_status = bmds::Status::kOk;
   {
     py::gil_scoped_release release;
-    for (py::ssize_t n = 0; n <= steps && finite; ++n) {
+    for (py::ssize_t n = 0; n <= steps && bad_step < 0; ++n) {
       for (int i = 0; i < d; ++i) o[n * d + i] = xi[i];
       if (n == steps) break;
       const auto step = bmds::integrate_step(view, xi, dt, max_speed);
-      finite = step.evaluation.status == bmds::Status::kOk;
+      if (step.evaluation.status != bmds::Status::kOk) {
+        bad_step = n;
+        bad_status = step.evaluation.status;
+      }
       xi = step.next;
     }
   }
-  if (!finite) not_finite("x0", 0);
+  if (bad_step >= 0) refused("the roll-out's state", bad_step, bad_status);
   return out;
 }
 

@@ -10,9 +10,17 @@
 #endif
 
 namespace bmds::python {
+namespace {
+py::exception<model::InputError>* input_error_type = nullptr;  // set when the module loads
+}  // namespace
 
 py::object to_python(const std::string& json_text) {
   return py::module_::import("json").attr("loads")(json_text);
+}
+
+void raise_input_error(const std::string& message) {
+  PyErr_SetString(input_error_type->ptr(), message.c_str());
+  throw py::error_already_set();
 }
 
 }  // namespace bmds::python
@@ -24,8 +32,10 @@ PYBIND11_MODULE(bmds, m) {
       "from demonstrations, evaluate it with the malloc-free runtime's evaluator, write its "
       "model file and its constexpr C++ header.";
   m.attr("__version__") = BMDS_VERSION_STRING;
-  py::register_exception<bmds::model::InputError>(m, "InputError", PyExc_ValueError);
+  bmds::python::input_error_type =
+      &py::register_exception<bmds::model::InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<bmds::trainer::TrainingError>(m, "TrainingError", PyExc_RuntimeError);
   bmds::python::add_demonstrations(m);
   bmds::python::add_model(m);
+  bmds::python::add_train(m);
 }

@@ -26,6 +26,13 @@ def cli_error(*args):
     return line.split("error: ", 1)[1]
 
 
+def cli_usage_error(*args):
+    """The message `bmds` prints for a bad option (exit 2): the parser's first line."""
+    done = run_cli(*args)
+    assert done.returncode == 2, done.stderr
+    return done.stderr.strip().splitlines()[0]
+
+
 def pytest_configure(config):
     config.addinivalue_line("markers", "lasa: needs the LASA dataset (ctest: python_module_lasa)")
 
