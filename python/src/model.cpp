@@ -64,11 +64,12 @@ model::PackedState state_at(const States& s, py::ssize_t row, int dim) {
 }
 
 // The runtime refused a state (it gives a zero velocity then; Python gets an exception).
-[[noreturn]] void refused(const char* what, py::ssize_t row, bmds::Status status) {
-  const std::string problem = status == bmds::Status::kNonFiniteState
-                                  ? " holds a NaN or an infinity"
-                                  : ": f is not finite there (a state far beyond the model)";
-  throw model::InputError(what, 0, "", "row " + std::to_string(row) + problem);
+// `where`: "row 3" of X, or "step 3" of a roll-out; `overflow`: what a kNonFiniteResult means.
+[[noreturn]] void refused(const char* what, const std::string& where, bmds::Status status,
+                          const char* overflow) {
+  const std::string problem =
+      status == bmds::Status::kNonFiniteState ? " holds a NaN or an infinity" : overflow;
+  throw model::InputError(what, 0, "", where + problem);
 }
 
 // Eq. 10 at every row of X: velocities (same shape as X), regions and D membership.
@@ -98,7 +99,9 @@ py::tuple evaluate(const ModelHandle& h, const Array& x) {
       in[n] = e.in_domain;
     }
   }
-  if (bad_row >= 0) refused("X", bad_row, bad_status);
+  if (bad_row >= 0)
+    refused("X", "row " + std::to_string(bad_row), bad_status,
+            ": f is not finite there (a state far beyond the model)");
   if (s.single) return py::make_tuple(velocity, r[0], in[0]);
   return py::make_tuple(velocity, region, in_domain);
 }
@@ -138,7 +141,9 @@ py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py
       xi = step.next;
     }
   }
-  if (bad_step >= 0) refused("the roll-out's state", bad_step, bad_status);
+  if (bad_step >= 0)
+    refused("rollout", "step " + std::to_string(bad_step), bad_status,
+            ": f or the next state is not finite (a state far beyond the model, or dt too long)");
   return out;
 }
 

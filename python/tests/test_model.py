@@ -128,6 +128,13 @@ def test_rollout_is_explicit_euler_of_velocity(chain):
 def test_bad_states_are_input_errors(chain):
     with pytest.raises(bmds.InputError, match="row 1 holds a NaN or an infinity"):
         chain.velocity([[0.0, 0.0], [np.nan, 0.0]])
+    # Finite but beyond the model: the runtime refuses f there (and gives 0), so does Python.
+    with pytest.raises(bmds.InputError, match="X: row 1: f is not finite there"):
+        chain.velocity([[0.0, 0.0], [1.7e308, 1.7e308]])
+    with pytest.raises(bmds.InputError, match="rollout: step 0: f or the next state"):
+        chain.rollout([1e154, 1e154], 1e160, 3)
+    with pytest.raises(bmds.InputError, match="rollout: step 0 holds a NaN"):
+        chain.rollout([np.nan, 0.0], 0.01, 3)
     with pytest.raises(bmds.InputError, match=r"shape \(n, 2\)"):
         chain.velocity(np.zeros((3, 3)))
     with pytest.raises(bmds.InputError, match="dt: must be a finite number > 0"):
