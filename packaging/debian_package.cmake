@@ -1,7 +1,7 @@
 # `cpack -G DEB` in the build folder: bmds_<version>_<arch>.deb (the tool, the runtime, the CMake
 # package, the model library) and python3-bmds_<version>_<arch>.deb (the Python module), with the
-# install tree under /usr. Depends: what dpkg-shlibdeps finds for the binaries (libmatio,
-# libstdc++...) plus the headers the installed headers include (Eigen; nlohmann-json for the
+# install tree under /usr. Depends: what dpkg-shlibdeps finds for the binaries (libstdc++,
+# zlib...) plus the headers the installed headers include (Eigen; nlohmann-json for the
 # model library) and, for the module, Debian's python3 and numpy.
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bmds)
@@ -10,7 +10,15 @@ set(CPACK_PACKAGE_CONTACT "bmds developers")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Depends from dpkg-shlibdeps on the packages' ELF files (cpack_shlibs_depends.cmake).
+set(CPACK_PROJECT_CONFIG_FILE ${CMAKE_CURRENT_BINARY_DIR}/cpack_project_config.cmake)
+set(CPACK_BMDS_WORK_DIR ${CMAKE_CURRENT_BINARY_DIR})
+set(_elf_files "set(CPACK_BMDS_ELF_FILES_BMDS [[$<TARGET_FILE:bmds>]])\n")
+if(TARGET bmds_python)
+  string(APPEND _elf_files "set(CPACK_BMDS_ELF_FILES_PYTHON [[$<TARGET_FILE:bmds_python>]])\n")
+endif()
+file(GENERATE OUTPUT ${CPACK_PROJECT_CONFIG_FILE} CONTENT
+     "${_elf_files}include([[${CMAKE_CURRENT_LIST_DIR}/cpack_shlibs_depends.cmake]])\n")
 
 set(CPACK_DEBIAN_BMDS_PACKAGE_NAME bmds)
 set(CPACK_DEBIAN_BMDS_PACKAGE_SECTION science)

@@ -1,7 +1,8 @@
-# Tests of what ships (docs/packaging.md): the install tree, the consumer example built against
-# it natively and for Cortex-M4F under QEMU with the in-tree firmware example's output, the
-# consumer on the source tree (FetchContent), and the Debian package. Each consumer build is
-# from scratch; the consumer tests need the install (fixture bmds_prefix).
+# Tests of what ships (docs/packaging.md): the install tree (one per ctest run, the fixture
+# bmds_prefix), the consumer example built against it natively and for Cortex-M4F under QEMU
+# with the in-tree firmware example's output, the consumer on the source tree (FetchContent),
+# and the Debian packages, built once and compared with the prefix file by file. Each consumer
+# build is from scratch; nothing here rebuilds the project.
 set(_dir ${CMAKE_CURRENT_BINARY_DIR})
 set(_expected ${PROJECT_SOURCE_DIR}/toolchains/firmware_example/expected_output.txt)
 set(_consumer ${PROJECT_SOURCE_DIR}/examples/consumer)
@@ -26,12 +27,8 @@ bmds_add_consumer_test(consumer_native_matches_firmware_example
   -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-native -DPREFIX=${_dir}/prefix)
 bmds_add_consumer_test(consumer_cortex_m4f_matches_firmware_example
   -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-m4f -DPREFIX=${_dir}/prefix -DTOOLCHAIN=${_m4f})
-bmds_add_consumer_test(consumer_cortex_m4f_without_deterministic_differs
-  -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-m4f-control -DPREFIX=${_dir}/prefix
-  -DTOOLCHAIN=${_m4f} -DCONTROL_WITHOUT_DETERMINISTIC=ON)
 set_tests_properties(consumer_native_matches_firmware_example
                      consumer_cortex_m4f_matches_firmware_example
-                     consumer_cortex_m4f_without_deterministic_differs
                      PROPERTIES FIXTURES_REQUIRED bmds_prefix)
 # No install: the source tree through FetchContent, generating with this build's tool.
 bmds_add_consumer_test(consumer_fetchcontent_matches_firmware_example
@@ -39,17 +36,14 @@ bmds_add_consumer_test(consumer_fetchcontent_matches_firmware_example
   -DPROGRAM=consumer/controller -DBUILD_TARGET=controller
   "-DEXTRA=-DBMDS_SOURCE_DIR=${PROJECT_SOURCE_DIR}|-DBMDS_CODEGEN_EXECUTABLE=$<TARGET_FILE:bmds>")
 
-# The Debian package, unpacked into a folder (no root, nothing installed on the machine), and
-# the consumer built against it.
+# The Debian package, unpacked into a folder (no root, nothing installed on the machine): its
+# files must be the prefix's, so the consumer tests above cover it.
 add_test(NAME package_deb
   COMMAND ${CMAKE_COMMAND} ${_trees} -DCPACK=${CMAKE_CPACK_COMMAND} -DOUT=${_dir}/deb
-          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.cmake)
-set_tests_properties(package_deb PROPERTIES FIXTURES_SETUP bmds_deb LABELS package
+          -DPREFIX=${_dir}/prefix -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/deb_package.cmake)
+set_tests_properties(package_deb PROPERTIES FIXTURES_REQUIRED bmds_prefix LABELS package
                                             SKIP_REGULAR_EXPRESSION "SKIP: " TIMEOUT 300)
-bmds_add_consumer_test(consumer_from_deb_matches_firmware_example
-  -DSOURCE=${_consumer} -DBUILD=${_dir}/consumer-deb -DPREFIX=${_dir}/deb/root/usr)
-set_tests_properties(consumer_from_deb_matches_firmware_example PROPERTIES
-                     FIXTURES_REQUIRED bmds_deb)
 
 add_test(NAME package_model_component
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${_dir}/prefix -DBUILD=${_dir}/model-component

@@ -2,12 +2,12 @@
 # toolchain's emulator when cross-compiled) and compares its output with the in-tree firmware
 # example's (toolchains/firmware_example/expected_output.txt, which ctest holds equal to the
 # firmware's output on every target): every line the consumer prints but `done` must be a
-# line of it.
+# line of it. The control: the same output with one fingerprint's last digit changed must be
+# refused (that a build with FMA contraction prints other fingerprints on the Cortex-M4F is
+# shown by the in-tree firmware example's contraction control, toolchains/CMakeLists.txt).
 #   -DSOURCE=<project> -DBUILD=<dir> -DEXPECTED=<file> [-DPREFIX=<bmds prefix>]
 #   [-DTOOLCHAIN=<file>] [-DPROGRAM=<path in the build>, default controller]
 #   [-DBUILD_TARGET=<target>, default all] [-DEXTRA=a|b|...: more configure arguments]
-#   [-DCONTROL_WITHOUT_DETERMINISTIC=ON: build a copy of SOURCE without bmds::deterministic;
-#    its output must then differ (with FMA on the target): the comparison sees one ulp]
 cmake_minimum_required(VERSION 3.25)
 set(_args -G Ninja)  # the build type: the consumer's default, as README's commands use it
 if(PREFIX)
@@ -34,17 +34,6 @@ if(NOT PROGRAM)
 endif()
 
 file(REMOVE_RECURSE ${BUILD})
-if(CONTROL_WITHOUT_DETERMINISTIC)
-  file(COPY ${SOURCE}/ DESTINATION ${BUILD}/source)
-  file(READ ${BUILD}/source/CMakeLists.txt _text)
-  string(REPLACE "PRIVATE arm bmds::deterministic)" "PRIVATE arm)" _control "${_text}")
-  if(_control STREQUAL _text)
-    message(FATAL_ERROR "control: ${SOURCE}/CMakeLists.txt no longer links bmds::deterministic "
-                        "as `PRIVATE arm bmds::deterministic)`: update this test")
-  endif()
-  file(WRITE ${BUILD}/source/CMakeLists.txt "${_control}")
-  set(SOURCE ${BUILD}/source)
-endif()
 
 function(run_step what)
   execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE _out ERROR_VARIABLE _out RESULT_VARIABLE _rc)
@@ -71,22 +60,33 @@ list(POP_BACK _lines _last)
 if(NOT _last STREQUAL "done" OR NOT _out MATCHES "fnv1a64=")
   message(FATAL_ERROR "${PROGRAM} printed no fingerprint or did not end with `done`:\n${_out}")
 endif()
-set(_missing)
-foreach(_line IN LISTS _lines)
-  list(FIND _expected "${_line}" _at)
-  if(_at EQUAL -1)
-    string(APPEND _missing "  ${_line}\n")
-  endif()
-endforeach()
-if(CONTROL_WITHOUT_DETERMINISTIC)
-  if(NOT _missing)
-    message(FATAL_ERROR "control: without bmds::deterministic the output still equals the "
-                        "firmware example's: the comparison cannot see FMA contraction")
-  endif()
-  message("control: without bmds::deterministic the output differs, as it must:\n${_missing}")
-elseif(_missing)
+
+# The lines of `lines` that are not lines of the expected output.
+function(lines_not_expected lines out_var)
+  set(_missing)
+  foreach(_line IN LISTS lines)
+    list(FIND _expected "${_line}" _at)
+    if(_at EQUAL -1)
+      string(APPEND _missing "  ${_line}\n")
+    endif()
+  endforeach()
+  set(${out_var} "${_missing}" PARENT_SCOPE)
+endfunction()
+
+lines_not_expected("${_lines}" _missing)
+if(_missing)
   message(FATAL_ERROR "output differs from the in-tree firmware example (${EXPECTED}); not "
                       "there:\n${_missing}full output:\n${_out}")
-else()
-  message("identical to the in-tree firmware example's lines (${EXPECTED}):\n${_out}")
 endif()
+string(REGEX MATCH "fnv1a64=[0-9a-f]+" _hash "${_printed}")
+string(REGEX REPLACE "0$" "1" _changed "${_hash}")
+if(_changed STREQUAL _hash)
+  string(REGEX REPLACE ".$" "0" _changed "${_hash}")
+endif()
+string(REPLACE "${_hash}" "${_changed}" _control "${_lines}")
+lines_not_expected("${_control}" _control_missing)
+if(NOT _control_missing)
+  message(FATAL_ERROR "control: with ${_hash} changed to ${_changed} the output still matched")
+endif()
+message("identical to the in-tree firmware example's lines (${EXPECTED}):\n${_out}"
+        "control: ${_hash} changed in its last digit is refused")

@@ -2,12 +2,13 @@
 # python3-bmds, each with its file name and version; their Depends name the package of every
 # shared library their binaries need (dpkg-shlibdeps), and the headers and interpreter they
 # need; apt can resolve them on this Debian (apt-get --simulate: nothing is installed); their
-# files, unpacked with dpkg-deb -x into OUT/root, pass the installed tree's checks. The
-# consumer test that follows builds against OUT/root/usr.
+# files, unpacked with dpkg-deb -x into OUT/root, are the files of the `cmake --install` prefix
+# byte for byte (PREFIX, tested by install_prefix.cmake and the consumer tests), so what holds
+# for the prefix holds for the package.
 # -DBMDS_BINARY_DIR=<build> -DBMDS_SOURCE_DIR=<source> -DCPACK=<cpack> -DOUT=<dir> -DVERSION=
-# [-DPYTHON=<interpreter>: the python3-bmds package is expected and its module imported]
+# -DPREFIX=<installed prefix> [-DPYTHON=<interpreter>: the python3-bmds package is expected]
 cmake_minimum_required(VERSION 3.25)
-include(${CMAKE_CURRENT_LIST_DIR}/installed_tree_checks.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/installed_tree_checks.cmake)  # bmds_tree_manifest
 foreach(_tool dpkg dpkg-deb dpkg-shlibdeps readelf apt-get)
   find_program(_found_${_tool} ${_tool})
   if(NOT _found_${_tool})
@@ -55,24 +56,35 @@ function(check_package package needs)
   if(NOT _elves)
     message(FATAL_ERROR "${_deb}: no program or module inside")
   endif()
-  set(_owners)
+  set(_needed)  # "elf|library" for every NEEDED entry
   foreach(_elf IN LISTS _elves)
     run_step("readelf -d" readelf -d ${OUT}/root/${_elf})
-    string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" _needed "${_out}")
-    foreach(_entry IN LISTS _needed)
-      string(REGEX REPLACE "Shared library: \\[([^]]+)\\]" "\\1" _lib "${_entry}")
-      # The host architecture's copy (not e.g. libc6-arm64-cross's): "libmatio11:amd64: /usr/..."
-      execute_process(COMMAND dpkg -S "*/${_lib}" OUTPUT_VARIABLE _owners_out)
-      string(REGEX REPLACE "([+.])" "\\\\\\1" _lib_regex "${_lib}")  # libstdc++.so.6
-      string(REGEX MATCH "(^|\n)([^ \n:]+):${_arch}: [^\n]*/${_lib_regex}" _owner
-             "${_owners_out}")
-      set(_owner "${CMAKE_MATCH_2}")
-      if(NOT _owner OR NOT _owner IN_LIST _names)
-        message(FATAL_ERROR "${_deb}: ${_elf} needs ${_lib} (package '${_owner}'), which is not "
-                            "in its ${_depends}")
-      endif()
-      list(APPEND _owners ${_owner})
+    string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" _entries "${_out}")
+    foreach(_entry IN LISTS _entries)
+      string(REGEX REPLACE "Shared library: \\[([^]]+)\\]" "${_elf}|\\1" _entry "${_entry}")
+      list(APPEND _needed "${_entry}")
     endforeach()
+  endforeach()
+  # Their packages, in one query (a dpkg -S takes seconds): "zlib1g:amd64: /usr/lib/.../libz.so.1"
+  set(_patterns ${_needed})
+  list(TRANSFORM _patterns REPLACE "^[^|]*\\|" "*/")
+  list(REMOVE_DUPLICATES _patterns)
+  execute_process(COMMAND dpkg -S ${_patterns} OUTPUT_VARIABLE _owners_out)
+  set(_owners)
+  foreach(_entry IN LISTS _needed)
+    string(REPLACE "|" ";" _entry "${_entry}")
+    list(GET _entry 0 _elf)
+    list(GET _entry 1 _lib)
+    # The host architecture's copy (not e.g. libc6-arm64-cross's).
+    string(REGEX REPLACE "([+.])" "\\\\\\1" _lib_regex "${_lib}")  # libstdc++.so.6
+    string(REGEX MATCH "(^|\n)([^ \n:]+):${_arch}: [^\n]*/${_lib_regex}\n" _owner
+           "${_owners_out}")
+    set(_owner "${CMAKE_MATCH_2}")
+    if(NOT _owner OR NOT _owner IN_LIST _names)
+      message(FATAL_ERROR "${_deb}: ${_elf} needs ${_lib} (package '${_owner}'), which is not "
+                          "in its ${_depends}")
+    endif()
+    list(APPEND _owners ${_owner})
   endforeach()
   list(REMOVE_DUPLICATES _owners)
   message("${_deb}: ${_depends}; the libraries of ${_elves} come from ${_owners}")
@@ -93,4 +105,23 @@ foreach(_deb IN LISTS _debs)
   endif()
 endforeach()
 message("apt resolves the dependencies of ${_debs}")
-bmds_check_installed_tree(${OUT}/root/usr ${VERSION})
+
+bmds_tree_manifest(${OUT}/root/usr _package)
+bmds_tree_manifest(${PREFIX} _prefix)
+bmds_manifest_difference("${_package}" "${_prefix}" _difference)
+if(_difference)
+  message(FATAL_ERROR "the packages' files (${OUT}/root/usr) are not the prefix's (${PREFIX}):\n"
+                      "${_difference}")
+endif()
+# The control: one file's hash changed must show.
+list(GET _package 0 _first)
+string(REGEX REPLACE " [0-9a-f]+$" " 0" _changed "${_first}")
+set(_control ${_package})
+list(REMOVE_AT _control 0)
+list(INSERT _control 0 "${_changed}")
+bmds_manifest_difference("${_control}" "${_prefix}" _difference)
+if(NOT _difference MATCHES "only in the first: ${_changed}")
+  message(FATAL_ERROR "control: a changed hash of ${_first} was not seen")
+endif()
+list(LENGTH _package _count)
+message("the packages hold the ${_count} files of ${PREFIX}, byte for byte")

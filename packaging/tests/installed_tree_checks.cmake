@@ -1,5 +1,5 @@
-# Checks of an installed bmds tree (a `cmake --install` prefix or an unpacked .deb), shared by
-# install_prefix.cmake and deb_package.cmake.
+# Checks of an installed bmds tree (a `cmake --install` prefix), and the comparison of two
+# trees (the prefix and the unpacked .deb); used by install_prefix.cmake and deb_package.cmake.
 
 # ROOT: the prefix (holding bin/, include/, share/). VERSION: the project version.
 function(bmds_check_installed_tree root version)
@@ -85,4 +85,37 @@ function(bmds_check_installed_tree root version)
     endif()
     message("${root}: import bmds gives ${_out}")
   endif()
+endfunction()
+
+# Every file of ROOT as "path sha256" (symbolic links as "path -> target"), sorted.
+function(bmds_tree_manifest root out_var)
+  file(GLOB_RECURSE _files LIST_DIRECTORIES false RELATIVE ${root} ${root}/*)
+  list(SORT _files)
+  set(_manifest)
+  foreach(_file IN LISTS _files)
+    if(IS_SYMLINK ${root}/${_file})
+      file(READ_SYMLINK ${root}/${_file} _target)
+      list(APPEND _manifest "${_file} -> ${_target}")
+    else()
+      file(SHA256 ${root}/${_file} _hash)
+      list(APPEND _manifest "${_file} ${_hash}")
+    endif()
+  endforeach()
+  set(${out_var} "${_manifest}" PARENT_SCOPE)
+endfunction()
+
+# The entries of one manifest that the other lacks, both ways ("" when equal).
+function(bmds_manifest_difference a b out_var)
+  set(_only_a ${a})
+  set(_only_b ${b})
+  list(REMOVE_ITEM _only_a ${b})
+  list(REMOVE_ITEM _only_b ${a})
+  set(_text)
+  foreach(_entry IN LISTS _only_a)
+    string(APPEND _text "  only in the first: ${_entry}\n")
+  endforeach()
+  foreach(_entry IN LISTS _only_b)
+    string(APPEND _text "  only in the second: ${_entry}\n")
+  endforeach()
+  set(${out_var} "${_text}" PARENT_SCOPE)
 endfunction()
