@@ -44,8 +44,9 @@ def test_train_equals_bmds_train_with_the_same_options(example_csv, tmp_path):
 
 def test_booleans_are_the_tools_flags(example_csv):
     demos = bmds.load_csv(str(example_csv))
+    quick = dict(restarts=1, grid=40, validation_points=1000, quiet=True)  # 0.15 s, not 0.4
     def parameters(**flags):
-        return bmds.train(demos, restarts=1, quiet=True, **flags).parameters
+        return bmds.train(demos, **quick, **flags).parameters
     default = parameters()
     assert default["repair"] and default["error_gate"] == "mean_sqrt"
     assert parameters(repair=True) == default  # True where only --no-repair exists: the default
@@ -54,7 +55,7 @@ def test_booleans_are_the_tools_flags(example_csv):
     assert parameters(retry_changed=False)["retry_changed"] is False
     assert parameters(retry_changed=True)["retry_changed"] is True
     # The model file names the demonstrations it was trained on.
-    model = bmds.train(demos, restarts=1, quiet=True)
+    model = bmds.train(demos, **quick)
     assert json.loads(model.text)["input"] == {"demonstrations": [d.source for d in demos]}
 
 
