@@ -20,6 +20,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# The installed headers' own directory, as Eigen's include/eigen3: a cross compiler given it
+# sees bmds' headers only, while <prefix>/include = /usr/include would give it the host's libc.
+set(BMDS_INSTALL_INCLUDEDIR include/bmds-${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 # Pulled in by FetchContent with OVERRIDE_FIND_PACKAGE: find_package(bmds 0.2) then checks this
 # tree's version as it would the installed package's (packaging/).
 if(NOT PROJECT_IS_TOP_LEVEL AND EXISTS "${CMAKE_FIND_PACKAGE_REDIRECTS_DIR}/bmds-config.cmake")

@@ -18,7 +18,7 @@ add_library(bmds_model STATIC
 )
 add_library(bmds::model ALIAS bmds_model)
 target_include_directories(bmds_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                             $<INSTALL_INTERFACE:include>)
+                                             $<INSTALL_INTERFACE:${BMDS_INSTALL_INCLUDEDIR}>)
 # PUBLIC bmds::deterministic: the packed view is evaluated with the same arithmetic as the
 # deterministic generated build, and every translation unit of a binary must see the same
 # Eigen configuration (EIGEN_DONT_VECTORIZE changes Eigen's aligned allocation).

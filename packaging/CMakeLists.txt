@@ -15,7 +15,7 @@ set_target_properties(bmds_deterministic PROPERTIES EXPORT_NAME deterministic)
 install(TARGETS bmds_runtime bmds_deterministic bmds EXPORT bmdsTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/include/bmds
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+        DESTINATION ${BMDS_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bmdsTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR})
 
 # The component `model` (find_package(bmds 0.2 CONFIG REQUIRED COMPONENTS model)): the model
@@ -24,7 +24,7 @@ install(EXPORT bmdsTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR}
 set_target_properties(bmds_model PROPERTIES EXPORT_NAME model)
 install(TARGETS bmds_model EXPORT bmdsModelTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/include/bmds
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+        DESTINATION ${BMDS_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bmdsModelTargets NAMESPACE bmds:: DESTINATION ${BMDS_INSTALL_CMAKEDIR})
 
 configure_package_config_file(bmdsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bmdsConfig.cmake

@@ -2,7 +2,7 @@
 add_library(bmds_runtime INTERFACE)
 add_library(bmds::runtime ALIAS bmds_runtime)
 target_include_directories(bmds_runtime INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${BMDS_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bmds_runtime INTERFACE Eigen3::Eigen)
 target_compile_features(bmds_runtime INTERFACE cxx_std_17)
 

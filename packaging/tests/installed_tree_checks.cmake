@@ -3,15 +3,27 @@
 
 # ROOT: the prefix (holding bin/, include/, share/). VERSION: the project version.
 function(bmds_check_installed_tree root version)
-  foreach(_file bin/bmds include/bmds/runtime/evaluate.hpp include/bmds/runtime/stepper.hpp
-                include/bmds/runtime/fingerprint.hpp share/cmake/bmds/bmdsConfig.cmake
-                share/cmake/bmds/bmdsConfigVersion.cmake share/cmake/bmds/bmdsTargets.cmake
-                share/cmake/bmds/BmdsModel.cmake share/bmds/examples/consumer/CMakeLists.txt
+  string(REGEX MATCH "^[0-9]+\\.[0-9]+" _minor ${version})
+  set(_include include/bmds-${_minor})
+  foreach(_file bin/bmds ${_include}/bmds/runtime/evaluate.hpp
+                ${_include}/bmds/runtime/stepper.hpp ${_include}/bmds/runtime/fingerprint.hpp
+                share/cmake/bmds/bmdsConfig.cmake share/cmake/bmds/bmdsConfigVersion.cmake
+                share/cmake/bmds/bmdsTargets.cmake share/cmake/bmds/BmdsModel.cmake
+                share/bmds/examples/consumer/CMakeLists.txt
                 share/bmds/toolchains/arm-none-eabi-cortex-m4f.cmake
-                share/cmake/bmds/bmdsModelTargets.cmake include/bmds/model/model_file.hpp
+                share/cmake/bmds/bmdsModelTargets.cmake ${_include}/bmds/model/model_file.hpp
                 lib/libbmds_model.a)
     if(NOT EXISTS ${root}/${_file})
       message(FATAL_ERROR "${root}: ${_file} is missing")
+    endif()
+  endforeach()
+  # The targets' include directory is bmds' own, never <prefix>/include: as /usr/include (the
+  # Debian package) it would put the host's libc headers before a cross compiler's own.
+  foreach(_file bmdsTargets.cmake bmdsModelTargets.cmake)
+    file(STRINGS ${root}/share/cmake/bmds/${_file} _dirs REGEX "INTERFACE_INCLUDE_DIRECTORIES")
+    if(NOT _dirs MATCHES "\"\\\${_IMPORT_PREFIX}/${_include}\"")
+      message(FATAL_ERROR "${root}/share/cmake/bmds/${_file}: the include directory is not "
+                          "<prefix>/${_include}: ${_dirs}")
     endif()
   endforeach()
 
@@ -34,7 +46,6 @@ function(bmds_check_installed_tree root version)
 
   # find_package(bmds 0.2) takes 0.2.x only (0.x: a minor release may break), for 64-bit and
   # 32-bit (Cortex-M) builds alike; the controls must be refused.
-  string(REGEX MATCH "^[0-9]+\\.[0-9]+" _minor ${version})
   string(REGEX REPLACE "^([0-9]+)\\.([0-9]+).*" "\\1;\\2" _parts ${version})
   list(GET _parts 0 _major)
   list(GET _parts 1 _m)
