@@ -1,17 +1,29 @@
-# Checks of an installed bmds tree (a `cmake --install` prefix or an unpacked .deb), shared by
-# install_prefix.cmake and deb_package.cmake.
+# Checks of an installed bmds tree (a `cmake --install` prefix), and the comparison of two
+# trees (the prefix and the unpacked .deb); used by install_prefix.cmake and deb_package.cmake.
 
 # ROOT: the prefix (holding bin/, include/, share/). VERSION: the project version.
 function(bmds_check_installed_tree root version)
-  foreach(_file bin/bmds include/bmds/runtime/evaluate.hpp include/bmds/runtime/stepper.hpp
-                include/bmds/runtime/fingerprint.hpp share/cmake/bmds/bmdsConfig.cmake
-                share/cmake/bmds/bmdsConfigVersion.cmake share/cmake/bmds/bmdsTargets.cmake
-                share/cmake/bmds/BmdsModel.cmake share/bmds/examples/consumer/CMakeLists.txt
+  string(REGEX MATCH "^[0-9]+\\.[0-9]+" _minor ${version})
+  set(_include include/bmds-${_minor})
+  foreach(_file bin/bmds ${_include}/bmds/runtime/evaluate.hpp
+                ${_include}/bmds/runtime/stepper.hpp ${_include}/bmds/runtime/fingerprint.hpp
+                share/cmake/bmds/bmdsConfig.cmake share/cmake/bmds/bmdsConfigVersion.cmake
+                share/cmake/bmds/bmdsTargets.cmake share/cmake/bmds/BmdsModel.cmake
+                share/bmds/examples/consumer/CMakeLists.txt
                 share/bmds/toolchains/arm-none-eabi-cortex-m4f.cmake
-                share/cmake/bmds/bmdsModelTargets.cmake include/bmds/model/model_file.hpp
+                share/cmake/bmds/bmdsModelTargets.cmake ${_include}/bmds/model/model_file.hpp
                 lib/libbmds_model.a)
     if(NOT EXISTS ${root}/${_file})
       message(FATAL_ERROR "${root}: ${_file} is missing")
+    endif()
+  endforeach()
+  # The targets' include directory is bmds' own, never <prefix>/include: as /usr/include (the
+  # Debian package) it would put the host's libc headers before a cross compiler's own.
+  foreach(_file bmdsTargets.cmake bmdsModelTargets.cmake)
+    file(STRINGS ${root}/share/cmake/bmds/${_file} _dirs REGEX "INTERFACE_INCLUDE_DIRECTORIES")
+    if(NOT _dirs MATCHES "\"\\\${_IMPORT_PREFIX}/${_include}\"")
+      message(FATAL_ERROR "${root}/share/cmake/bmds/${_file}: the include directory is not "
+                          "<prefix>/${_include}: ${_dirs}")
     endif()
   endforeach()
 
@@ -34,7 +46,6 @@ function(bmds_check_installed_tree root version)
 
   # find_package(bmds 0.2) takes 0.2.x only (0.x: a minor release may break), for 64-bit and
   # 32-bit (Cortex-M) builds alike; the controls must be refused.
-  string(REGEX MATCH "^[0-9]+\\.[0-9]+" _minor ${version})
   string(REGEX REPLACE "^([0-9]+)\\.([0-9]+).*" "\\1;\\2" _parts ${version})
   list(GET _parts 0 _major)
   list(GET _parts 1 _m)
@@ -85,4 +96,37 @@ function(bmds_check_installed_tree root version)
     endif()
     message("${root}: import bmds gives ${_out}")
   endif()
+endfunction()
+
+# Every file of ROOT as "path sha256" (symbolic links as "path -> target"), sorted.
+function(bmds_tree_manifest root out_var)
+  file(GLOB_RECURSE _files LIST_DIRECTORIES false RELATIVE ${root} ${root}/*)
+  list(SORT _files)
+  set(_manifest)
+  foreach(_file IN LISTS _files)
+    if(IS_SYMLINK ${root}/${_file})
+      file(READ_SYMLINK ${root}/${_file} _target)
+      list(APPEND _manifest "${_file} -> ${_target}")
+    else()
+      file(SHA256 ${root}/${_file} _hash)
+      list(APPEND _manifest "${_file} ${_hash}")
+    endif()
+  endforeach()
+  set(${out_var} "${_manifest}" PARENT_SCOPE)
+endfunction()
+
+# The entries of one manifest that the other lacks, both ways ("" when equal).
+function(bmds_manifest_difference a b out_var)
+  set(_only_a ${a})
+  set(_only_b ${b})
+  list(REMOVE_ITEM _only_a ${b})
+  list(REMOVE_ITEM _only_b ${a})
+  set(_text)
+  foreach(_entry IN LISTS _only_a)
+    string(APPEND _text "  only in the first: ${_entry}\n")
+  endforeach()
+  foreach(_entry IN LISTS _only_b)
+    string(APPEND _text "  only in the second: ${_entry}\n")
+  endforeach()
+  set(${out_var} "${_text}" PARENT_SCOPE)
 endfunction()
