@@ -24,6 +24,7 @@ add_library(bmds_trainer STATIC
   src/stability.cpp
   src/train.cpp
   src/training_report.cpp
+  src/validation.cpp
   src/write_demonstrations_csv.cpp
 )
 add_library(bmds::trainer ALIAS bmds_trainer)

@@ -54,6 +54,11 @@ void print_summary(const trainer::TrainingResult& result, const std::string& out
             << " more in D's rim, not required), (c) " << v.c.failed << " failed of " << v.c.checked
             << ", (d2) " << v.d2.failed << " failed of " << v.edge_points << " edge points, (e) "
             << (r.validation.e ? "holds" : "FAILS") << "\n"
+            << "  certificate: " << (r.certificate.holds ? "holds" : "DOES NOT HOLD") << " ((b) at "
+            << r.certificate.b_failed << " validation points, the initial model at "
+            << r.certificate.b_allowed << "; " << r.certificate.b_new
+            << " where the initial model holds)"
+            << (r.certificate.holds ? "" : ": " + r.certificate.reason) << "\n"
             << "  convergence: " << r.convergence.converged << "/" << r.convergence.starts
             << " starts reach the target (slowest " << r.convergence.slowest_s
             << " s), D in/out switches " << r.convergence.domain_switches << "\n"

@@ -3,7 +3,8 @@
 // simulated servos over the virtual CAN bus from every demo start and from 20 random starts near
 // them, with a push mid-motion (elbow +0.1 rad at 2 s). Every run must end with the tool within
 // 1 cm of the target, keep the arm's links 2 cm from the box, command nothing outside the
-// limits, raise no fault, and have re-synchronized after the push and converged again.
+// limits, raise no fault, and have re-synchronized after the push and converged again. The
+// model's sampled certificate holds.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +77,13 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
   const int k = model->view.num_gaussians;
   INFO("trained K = " << k);
   REQUIRE(k >= 2);
+  // The 6-D model's certificate on 50,000 fresh points: (b) fails at no more of them than in the
+  // initial model, and at none where the initial model holds.
+  const auto& certificate = model->result.report.certificate;
+  INFO("(b) at " << certificate.b_failed << " validation points, the initial model at "
+                 << certificate.b_allowed << ", new " << certificate.b_new);
+  CHECK(certificate.holds);
+  CHECK(certificate.b_new == 0);
 
   // Starts: every demo's first sample, then 20 within +-0.05 rad of them (bmds_katana_sim's rule).
   std::vector<Joints> starts;

@@ -10,6 +10,7 @@
 #include "bmds/trainer/patterns.hpp"
 #include "bmds/trainer/restart.hpp"
 #include "bmds/trainer/training_report.hpp"
+#include "bmds/trainer/validation.hpp"
 
 namespace bmds::trainer {
 namespace {
@@ -86,33 +87,6 @@ const RestartOutcome& best_restart(const std::vector<RestartOutcome>& outcomes,
 
 CheckCounts counts_of(const StabilityResult& r) {
   return {r.b, r.c, r.c_other_side, r.d2, r.edge_points};
-}
-
-// The reported validation: yet another fresh set, used for nothing else.
-ValidationReport validate(const Mixture& final_model, const Mixture& initial,
-                          const PreprocessedDemos& pre, const AlignedDemos& aligned,
-                          const TrainParameters& params, std::vector<std::string>& warnings,
-                          double& a1_max_sym_eigenvalue) {
-  const std::uint64_t seed = params.seed + 2000003;
-  StabilityChecker validator(
-      make_check_set(initial, pre, aligned, params, seed, params.validation_points, true), params,
-      pre.diag, pre.v_max);
-  StabilityResult r = validator.check_core(final_model, {}, false);
-  EdgeVerdicts edge = validator.edge_seeds(final_model, params.edge_points);
-  validator.check_edge(final_model, edge, 30, r);
-  if (r.b.failed > 0) {
-    warnings.push_back(std::to_string(r.b.failed) + " of " + std::to_string(r.b.checked) +
-                       " validation points violate (b) in the final model (worst relative "
-                       "value " +
-                       std::to_string(r.b_worst) + "; first " + r.first_failure + ")");
-  }
-  if (r.d2.failed > 0) {
-    warnings.push_back(std::to_string(r.d2.failed) + " of " + std::to_string(r.edge_points) +
-                       " edge points of D fail (d2) in the final model (the fallback A^1 xi "
-                       "opposes a demonstration that moves away from the target there)");
-  }
-  a1_max_sym_eigenvalue = r.a1_max_sym_eig;
-  return {params.validation_points, seed, r.a_holds, r.e_holds, r.b_rim_points, counts_of(r)};
 }
 
 RestartReport restart_report(const RestartOutcome& o) {
@@ -201,6 +175,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   report.validation = validate(best.model, initial.model, pre, aligned, params, out.warnings,
                                report.a1_max_sym_eigenvalue);
   fill_report(pre, initial, checks, outcomes, best, report);
+  report.certificate = certify(report.validation, best.convergence);
   report.demos = static_cast<int>(demos.size());
   report.warnings = out.warnings;
   out.model = model_file(pre, best.model, report);

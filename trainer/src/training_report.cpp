@@ -47,9 +47,19 @@ json validation_json(const ValidationReport& v) {
               {"seed", v.seed},
               {"a", v.a},
               {"e", v.e},
-              {"b_rim_points", v.b_rim_points}};
+              {"b_rim_points", v.b_rim_points},
+              {"initial_b", count_json(v.initial_b)},
+              {"b_new", v.b_new}};
   add_counts(v.counts, out);
   return out;
+}
+
+json certificate_json(const CertificateReport& c) {
+  return {{"holds", c.holds},
+          {"b_failed", c.b_failed},
+          {"b_allowed", c.b_allowed},
+          {"b_new", c.b_new},
+          {"reason", c.reason}};
 }
 
 json convergence_json(const ConvergenceReport& c) {
@@ -128,6 +138,7 @@ json report_json(const TrainingReport& r) {
           {"a1_max_sym_eigenvalue", r.a1_max_sym_eigenvalue},
           {"initial_checks", initial_checks},
           {"validation", validation_json(r.validation)},
+          {"certificate", certificate_json(r.certificate)},
           {"convergence", convergence_json(r.convergence)},
           {"preprocessing",
            {{"dropped_leading", r.dropped_leading}, {"dropped_stationary", r.dropped_stationary}}},

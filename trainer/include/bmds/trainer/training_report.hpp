@@ -53,6 +53,17 @@ struct ValidationReport {
   bool e = false;
   long b_rim_points = 0;  ///< points of D's rim, where (b) is not required
   CheckCounts counts;
+  ConditionCount initial_b;  ///< (b) of the initial model on the same points
+  long b_new = 0;            ///< points where the final model violates (b), the initial not
+};
+
+/// Whether the final model's sampled certificate holds (docs/model-format.md).
+struct CertificateReport {
+  bool holds = false;
+  long b_failed = 0;   ///< validation points where the final model violates (b)
+  long b_allowed = 0;  ///< those where the initial model does
+  long b_new = 0;      ///< points where the final model violates (b) and the initial does not
+  std::string reason;  ///< why it does not hold (empty when it holds)
 };
 
 struct ConvergenceReport {
@@ -108,6 +119,7 @@ struct TrainingReport {
   double a1_max_sym_eigenvalue = 0.0;
   CheckCounts initial_checks;
   ValidationReport validation;
+  CertificateReport certificate;
   ConvergenceReport convergence;
   std::vector<int> dropped_leading;     ///< per demo
   std::vector<int> dropped_stationary;  ///< per demo

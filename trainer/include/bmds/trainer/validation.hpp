@@ -1,0 +1,29 @@
+// The final model on fresh points that took no part in any decision (docs/interpretation.md,
+// "Merging"), and the certificate the model file carries: whether Theorem 1's sampled
+// conditions hold there, with no more (b) exceptions than the initial model has on the same
+// points.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bmds/trainer/convergence.hpp"
+#include "bmds/trainer/mixture.hpp"
+#include "bmds/trainer/parameters.hpp"
+#include "bmds/trainer/training_data.hpp"
+#include "bmds/trainer/training_report.hpp"
+
+namespace bmds::trainer {
+
+/// (a), (b), (c), (e) and (d2) of `final_model` on a fresh set (seed + 2000003), and the
+/// initial model's (b) count there. Adds warnings for the failures.
+ValidationReport validate(const Mixture& final_model, const Mixture& initial,
+                          const PreprocessedDemos& demos, const AlignedDemos& aligned,
+                          const TrainParameters& params, std::vector<std::string>& warnings,
+                          double& a1_max_sym_eigenvalue);
+
+/// Holds when the validation finds (a), (e), (c) everywhere, (b) at no more points than the
+/// initial model, and every start of the convergence check reaches the target.
+CertificateReport certify(const ValidationReport& validation, const ConvergenceResult& convergence);
+
+}  // namespace bmds::trainer
