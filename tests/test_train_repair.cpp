@@ -5,8 +5,10 @@
 // (the paper's behaviour) or with a repair that changes nothing, training is refused with the
 // condition named.
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "bmds/trainer/example_demonstrations.hpp"
+#include "bmds/trainer/parameters.hpp"
 #include "bmds/trainer/train.hpp"
 #include "support/trajectories.hpp"
 
@@ -97,4 +99,20 @@ TEST_CASE("a model whose initial model passes is not repaired") {
   CHECK(result.report.repair.rounds == 0);
   CHECK(result.report.repair.failure.empty());
   CHECK(result.report.repair.gaussians.empty());
+}
+
+TEST_CASE("repair parameters out of range are refused with the field named") {
+  TrainParameters p;
+  CHECK_NOTHROW(check_parameters(p));  // the defaults pass
+  p.repair_rounds = -1;
+  CHECK_THROWS_WITH(check_parameters(p),
+                    Catch::Contains("repair_rounds") && Catch::Contains("must lie in [0, 50]"));
+  p = TrainParameters{};
+  p.repair_factor = 0.5;  // would lower the regularization
+  CHECK_THROWS_WITH(check_parameters(p), Catch::Contains("repair_factor"));
+  p.repair_factor = std::nan("");
+  CHECK_THROWS_WITH(check_parameters(p), Catch::Contains("repair_factor"));
+  p.repair_factor = 1.0;  // the bounds themselves are accepted
+  p.repair_rounds = 50;
+  CHECK_NOTHROW(check_parameters(p));
 }

@@ -66,6 +66,8 @@ void check_parameters(const TrainParameters& p) {
   whole("convergence_random", p.convergence_random, 1, 100000);
   whole("d1_starts", p.d1_starts, 0, 100000);
   whole("--restarts", p.restarts, 1, 100);
+  whole("repair_rounds", p.repair_rounds, 0, 50);
+  real("repair_factor", p.repair_factor, 1.0, 10.0);
 }
 
 }  // namespace bmds::trainer
