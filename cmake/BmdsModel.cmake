@@ -1,5 +1,5 @@
 # bm_add_model(TARGET <target> MODEL <model.json> [SCALAR double|float] [NAME <namespace>]
-#              [HEADER <file name>] [CHECK_SAMPLES <n>])
+#              [HEADER <file name>] [CHECK_SAMPLES <n>] [ALLOW_UNCERTIFIED])
 #
 # Runs `bmds codegen` at build time on MODEL (re-run when the model or the generator changes)
 # and creates the INTERFACE library <target>: link it and `#include "<NAME>_model.hpp"` (or
@@ -7,8 +7,11 @@
 # BMDS_CODEGEN_EXECUTABLE when set, else bmds::bmds: the `bmds` tool of this build (bmds's own
 # tree, add_subdirectory or FetchContent) or the installed one (find_package(bmds)). It runs on
 # the build machine, also when the project is cross-compiled: host tool, target runtime.
+# A model whose stability certificate does not hold fails the build, unless ALLOW_UNCERTIFIED
+# is given (`bmds codegen --allow-uncertified`: the header is written with a warning).
 function(bm_add_model)
-  cmake_parse_arguments(ARG "" "TARGET;MODEL;SCALAR;NAME;HEADER;CHECK_SAMPLES" "" ${ARGN})
+  cmake_parse_arguments(ARG "ALLOW_UNCERTIFIED" "TARGET;MODEL;SCALAR;NAME;HEADER;CHECK_SAMPLES" ""
+                        ${ARGN})
   if(NOT ARG_TARGET OR NOT ARG_MODEL)
     message(FATAL_ERROR "bm_add_model: TARGET and MODEL are required")
   endif()
@@ -30,6 +33,9 @@ function(bm_add_model)
   set(_checks)
   if(DEFINED ARG_CHECK_SAMPLES)
     set(_checks --check-samples ${ARG_CHECK_SAMPLES})
+  endif()
+  if(ARG_ALLOW_UNCERTIFIED)
+    list(APPEND _checks --allow-uncertified)
   endif()
   # $<TARGET_FILE:...> rather than the target's name: CMake would prepend the cross-compiling
   # emulator to a target name, and the generator is a host program.

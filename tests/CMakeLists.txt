@@ -162,6 +162,30 @@ if(TARGET bmds)
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
     -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double
     "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
+  # A model file whose training certificate does not hold is refused unless allowed; the
+  # same file stating that it holds is generated (the control).
+  set(_uncertified "{\"holds\": false, \"reason\": \"(b) fails at 30 validation points\"}")
+  add_test(NAME codegen_cli_refuses_uncertified_model COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/uncertified.hpp -DNAME=chain2 -DSCALAR=double "-DCERTIFICATE=${_uncertified}"
+    "-DEXPECT_ERROR=field 'report.certificate.holds': the model's stability certificate does not hold: '\\(b\\) fails at 30 validation points'; refused \\(--allow-uncertified"
+    -P ${_cli})
+  add_test(NAME codegen_cli_allow_uncertified_warns COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/uncertified_allowed.hpp -DNAME=chain2 -DSCALAR=double
+    "-DCERTIFICATE=${_uncertified}" -DEXTRA=--allow-uncertified
+    "-DEXPECT_WARNING=warning: .*certificate does not hold.*because of --allow-uncertified"
+    -P ${_cli})
+  add_test(NAME codegen_cli_certified_model_is_written COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/certified.hpp -DNAME=chain2 -DSCALAR=double
+    "-DCERTIFICATE={\"holds\": true, \"reason\": \"\"}"
+    "-DEXPECT_WARNING=certified.hpp: namespace chain2, d = 2, K = 8" -P ${_cli})
+  add_test(NAME codegen_cli_refuses_malformed_certificate COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DOUT=${_out}/malformed_certificate.hpp -DNAME=chain2 -DSCALAR=double
+    "-DCERTIFICATE={\"holds\": \"yes\"}"
+    "-DEXPECT_ERROR=field 'report.certificate.holds': must be true or false" -P ${_cli})
   # The tool against hostile input, as a user runs it (memory and CPU time bounded).
   bmds_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS ZLIB::ZLIB)
   target_include_directories(test_hostile_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -10,6 +10,7 @@
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
+#include "bmds/model/printable.hpp"
 #include "bmds/model/sha256.hpp"
 #include "commands.hpp"
 
@@ -23,6 +24,7 @@ struct CodegenArgs {
   std::string scalar = "double";
   int check_samples = 200;
   bool strict = false;
+  bool allow_uncertified = false;
 };
 
 std::string read_bytes(const std::string& path) {
@@ -33,10 +35,36 @@ std::string read_bytes(const std::string& path) {
   return bytes.str();
 }
 
+// The training certificate the model file states (report.certificate, docs/model-format.md).
+// A model that says it does not hold is refused unless allowed; returns why it does not hold
+// (for the warning), empty when it holds or the file carries none.
+std::string check_certificate(const model::ModelFile& model, const std::string& path,
+                              bool allow_uncertified) {
+  if (!model.report.contains("certificate")) return {};
+  const nlohmann::json& c = model.report["certificate"];
+  const char* field = "report.certificate.holds";
+  if (!c.is_object() || !c.contains("holds") || !c["holds"].is_boolean()) {
+    throw model::InputError(path, 0, field, "must be true or false");
+  }
+  if (c["holds"].get<bool>()) return {};
+  std::string why = "the model's stability certificate does not hold";
+  if (c.contains("reason") && c["reason"].is_string()) {
+    why += ": " + model::printable(c["reason"].get<std::string>(), 200);
+  }
+  if (!allow_uncertified) {
+    throw model::InputError(path, 0, field,
+                            why +
+                                "; refused (--allow-uncertified, ALLOW_UNCERTIFIED in "
+                                "bm_add_model, writes the header anyway)");
+  }
+  return why;
+}
+
 int run_codegen(const CodegenArgs& args) {
   model::check_output_path(args.output_path, {args.model_path});
   const std::string bytes = read_bytes(args.model_path);
   const model::ModelFile model = model::read_model_file(args.model_path);
+  const std::string uncertified = check_certificate(model, args.model_path, args.allow_uncertified);
   model::ValidationOptions validation;
   validation.samples_per_gaussian = args.check_samples;
   validation.strict = args.strict;
@@ -52,6 +80,10 @@ int run_codegen(const CodegenArgs& args) {
   if (!report.sampled_summary.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
               << " (the header is written; --strict refuses such a model)\n";
+  }
+  if (!uncertified.empty()) {
+    std::cerr << "bmds codegen: warning: " << args.model_path << ": " << uncertified
+              << " (the header is written because of --allow-uncertified)\n";
   }
   std::cerr << "bmds codegen: " << args.output_path << ": namespace " << args.name
             << ", d = " << model.dim << ", K = " << model.gaussians.size() << ", " << args.scalar
@@ -94,6 +126,9 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
   cmd->add_flag("--strict", args->strict,
                 "Refuse the model when the sampled checks of (b) or (c) find a violation too "
                 "(by default they are reported as a warning, as the trainer does)");
+  cmd->add_flag("--allow-uncertified", args->allow_uncertified,
+                "Write the header although the model file states that its stability certificate "
+                "(report.certificate.holds) does not hold; by default such a model is refused");
   cmd->callback([args, &commands] { commands.run = [args] { return run_codegen(*args); }; });
 }
 

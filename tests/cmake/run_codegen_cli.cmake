@@ -2,9 +2,16 @@
 #   BMDS, MODEL, OUT, NAME, SCALAR, EXTRA (a ;-list), and either GOLDEN (success expected, the
 #   output must equal GOLDEN byte for byte) or EXPECT_ERROR (exit code 2, stderr must match this
 #   regex, and no output file may exist), or EXPECT_WARNING (success, stderr must match).
+#   CERTIFICATE (JSON): run on a copy of MODEL whose report.certificate is this.
 get_filename_component(_dir ${OUT} DIRECTORY)
 file(MAKE_DIRECTORY ${_dir})
 file(REMOVE ${OUT})
+if(DEFINED CERTIFICATE)
+  file(READ ${MODEL} _json)
+  string(JSON _json SET "${_json}" report certificate "${CERTIFICATE}")
+  set(MODEL ${OUT}.model.json)
+  file(WRITE ${MODEL} "${_json}")
+endif()
 execute_process(
   COMMAND ${BMDS} codegen ${MODEL} -o ${OUT} --name ${NAME} --scalar ${SCALAR} ${EXTRA}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
