@@ -84,10 +84,43 @@ void Restart::merge_all(int restart, Random& rng, std::vector<MergeState>& histo
 // The sampled checks are not a proof: a restart's model must also converge from every start
 // and pass (a), (b), (c), (e) on the acceptance set.
 bool Restart::acceptable(const Mixture& model, ConvergenceResult& convergence) {
-  convergence = simulate(model, checks_.starts, integration_settings(model, demos_, params_));
-  if (!convergence.all()) return false;
-  const long budget = checks_.acceptance_budget;
-  return checks_.acceptance.check_core(model, {}, true, budget).core_passed(budget);
+  convergence = converge(model);
+  return convergence.all() && passes_acceptance_set(model);
+}
+
+// Both final checks are functions of the model alone (the starts and the acceptance set never
+// change), and a model is identified by its Gaussians' sample ranges: the verdicts are kept, so
+// that the states the binary search of backtrack() visits again are not simulated again.
+ConvergenceResult Restart::converge(const Mixture& model) {
+  const std::vector<int> key = ranges(model);
+  auto it = converged_.find(key);
+  if (it == converged_.end()) {
+    it = converged_
+             .emplace(key,
+                      simulate(model, checks_.starts, integration_settings(model, demos_, params_)))
+             .first;
+  }
+  return it->second;
+}
+
+bool Restart::passes_acceptance_set(const Mixture& model) {
+  const std::vector<int> key = ranges(model);
+  auto it = accepted_.find(key);
+  if (it == accepted_.end()) {
+    const long budget = checks_.acceptance_budget;
+    const bool passed = checks_.acceptance.check_core(model, {}, true, budget).core_passed(budget);
+    it = accepted_.emplace(key, passed).first;
+  }
+  return it->second;
+}
+
+std::vector<int> Restart::ranges(const Mixture& model) {
+  std::vector<int> key;
+  for (const model::GaussianRecord& g : model.gaussians) {
+    key.push_back(g.first_sample);
+    key.push_back(g.last_sample);
+  }
+  return key;
 }
 
 // Undoes the merges after the last acceptable state, forbids the one that broke it, and adds
@@ -97,12 +130,13 @@ void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartO
   const Eigen::MatrixXd missed = run.convergence.all()
                                      ? checks_.acceptance.failing_points(history.back().model)
                                      : Eigen::MatrixXd(demos_.dim, 0);
-  // Binary search: later states build on earlier ones.
+  // Binary search: later states build on earlier ones. acceptable()'s verdict, with the
+  // cheaper acceptance set first.
   size_t good = 0, bad = history.size() - 1;
   while (bad - good > 1) {
     const size_t mid = (good + bad) / 2;
-    ConvergenceResult ignored;
-    (acceptable(history[mid].model, ignored) ? good : bad) = mid;
+    const Mixture& model = history[mid].model;
+    (passes_acceptance_set(model) && converge(model).all() ? good : bad) = mid;
   }
   tried.insert(history[good + 1].key);
   run.merges.backtracked += static_cast<int>(history.size() - 1 - good);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -46,6 +47,9 @@ class Restart {
   void merge_all(int restart, Random& rng, std::vector<MergeState>& history, Tried& tried,
                  MergeCounts& counts);
   bool acceptable(const Mixture& model, ConvergenceResult& convergence);
+  bool passes_acceptance_set(const Mixture& model);
+  ConvergenceResult converge(const Mixture& model);
+  static std::vector<int> ranges(const Mixture& model);
   void backtrack(std::vector<MergeState>& history, Tried& tried, RestartOutcome& run);
   MeshVerdicts full_mesh(const Mixture& model);
   std::vector<int> pair_key(const Mixture& model, int i) const;
@@ -58,6 +62,8 @@ class Restart {
   const TrainParameters& params_;
   const ProgressFn& progress_;
   MergeStep step_;
+  std::map<std::vector<int>, ConvergenceResult> converged_;  ///< by ranges(model)
+  std::map<std::vector<int>, bool> accepted_;                ///< by ranges(model)
 };
 
 }  // namespace bmds::trainer
