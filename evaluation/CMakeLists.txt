@@ -8,6 +8,7 @@ add_library(bmds_evaluation STATIC
   src/bm_trainer.cpp
   src/gmr_em.cpp
   src/verifier.cpp
+  src/field_metrics.cpp
   src/lwpr.cpp
   src/dmp.cpp
   src/benchmark.cpp

@@ -17,6 +17,9 @@ function(bmds_add_test name)
 endfunction()
 
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
+bmds_add_test(test_portable_log SOURCES test_portable_log.cpp LIBS bmds::runtime bmds::deterministic)
+bmds_add_test(test_smooth_field SOURCES test_smooth_field.cpp LIBS bmds::model)
+target_compile_definitions(test_smooth_field PRIVATE BMDS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The loader tests write bad .mat files with libmatio.
 find_package(PkgConfig REQUIRED)

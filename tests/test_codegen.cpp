@@ -139,7 +139,7 @@ TEST_CASE("the golden headers are exactly what the generator emits today (drift 
 TEST_CASE("the emitted literals are the packed model's values, bit for bit") {
   const std::string path = data_path("chain_d6_k15.json");
   const auto model = bmds::model::read_model_file(path);
-  const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
+  const auto packed = bmds::model::pack_model(model);
   const std::map<std::string, const std::vector<double>*> arrays = {
       {"kTarget", &packed.target},    {"kMuX", &packed.mu_x}, {"kInvChol", &packed.inv_chol},
       {"kLogNorm", &packed.log_norm}, {"kA", &packed.A},      {"kB", &packed.B},
@@ -181,7 +181,8 @@ TEST_CASE("the banner names the generator version and the model hash, and no tim
   CHECK(header.find("// model sha256: " + hash) != std::string::npos);
   CHECK(header.find("rounded once to float") != std::string::npos);
   CHECK(header.find("#pragma once") != std::string::npos);
-  CHECK(header.find("static_assert(bmds::kRuntimeFormatVersion == 1") != std::string::npos);
+  CHECK(header.find("static_assert(bmds::kRuntimeFormatVersion == " +
+                    std::to_string(bmds::kRuntimeFormatVersion)) != std::string::npos);
   CHECK(!std::regex_search(header,
                            std::regex("20[0-9][0-9]-[0-9][0-9]-[0-9][0-9]|[0-9]:[0-9][0-9]:")));
 }

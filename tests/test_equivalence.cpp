@@ -40,7 +40,7 @@ void check_model(const View& generated, const std::string& file, const Tolerance
   using Scalar = typename View::Scalar;
   constexpr bool is_double = std::is_same_v<Scalar, double>;
   const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
-  const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
+  const auto packed = bmds::model::pack_model(model);
   const auto trainer_view = packed.view();
   INFO(file << (is_double ? " (double)" : " (float)") << ", seed " << seed);
   const auto states = bmds::test::sample_states(model, kStates, seed, is_double ? 1e150 : 1e30);

@@ -57,7 +57,7 @@ TEST_CASE("10^5 evaluations, integration steps and Stepper steps allocate nothin
   // Set-up may allocate (configure); the loop may not (step).
   const auto model =
       bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/chain_d2_k8.json");
-  const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
+  const auto packed = bmds::model::pack_model(model);
   const auto trainer_view = packed.view();
   bmds::StepperConfig<float> config;
   config.max_speed_per_s = 0.5f;

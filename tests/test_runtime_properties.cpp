@@ -109,7 +109,8 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
       const int r = e.region - 1;
       S scale = 0;
       for (int i = 0; i < d; ++i) scale += std::abs(x[i]) * std::abs(e.velocity[i]);
-      const S value = bmds::model::condition_b(m, r, x, e.velocity.data()).value;
+      const S value =
+          bmds::model::condition_b(m, bmds::subregion_of(e), x, e.velocity.data()).value;
       ++judged;
       INFO("region " << e.region << " at " << xd.transpose() << ": " << value);
       if (std::is_same_v<S, double> || r != 0) {

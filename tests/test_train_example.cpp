@@ -68,9 +68,9 @@ TEST_CASE("trajectories of the trained example converge from a 16x16 grid and th
 TEST_CASE(
     "the trained example's field: f(target) = 0 exactly, weights sum to 1, (b) holds in D's core") {
   const ModelFile& m = trained_example().model;
-  const PackedModel packed = pack_model(m.target, m.gaussians, m.delta);
+  const PackedModel packed = pack_model(m);
   const PackedView view = packed.view();
-  const auto at_target = bmds::evaluate(view, PackedState(m.target));
+  const auto at_target = bmds::evaluate(view, bmds::model::PackedState(m.target));
   CHECK(at_target.velocity.isZero(0.0));
   CHECK(at_target.status == bmds::Status::kOk);
   // Pair weights sum to 1: a pair of identical affine systems reproduces that system.

@@ -23,6 +23,7 @@ add_library(bmds_trainer STATIC
   src/restart.cpp
   src/stability.cpp
   src/train.cpp
+  src/band_selection.cpp
   src/training_report.cpp
   src/validation.cpp
   src/write_demonstrations_csv.cpp

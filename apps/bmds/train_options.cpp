@@ -60,6 +60,22 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
   cmd.add_flag("--no-repair", options.no_repair,
                "Refuse an initial model that fails a stability condition, as in the paper "
                "(default: raise the regularization of the Gaussians involved, step by step)");
+  cmd.add_flag("--smooth-field", p.smooth_field,
+               "A continuous, speed-capped field (pair and plane blends, a band below D's "
+               "edge) instead of the paper's (Eq. 10: hard subregions, A^1 xi outside D)");
+  cmd.add_option("--plane-softness", p.plane_softness,
+                 "Smooth field: half-width of each plane's blend, in stds along its normal")
+      ->capture_default_str();
+  cmd.add_option("--speed-cap", p.speed_cap,
+                 "Smooth field: |f| <= this x the demos' peak speed (0: no cap)")
+      ->capture_default_str();
+  options.band_width_given =
+      cmd.add_option("--band-width", options.band_width,
+                     "Smooth field: fixed width of the band below D's edge, in log p (default: "
+                     "chosen among --band-widths by leave-one-demo-out error and the certificate)");
+  cmd.add_option("--band-widths", p.band_widths, "Smooth field: candidate band widths")
+      ->delimiter(',')
+      ->capture_default_str();
   cmd.add_flag("-q,--quiet", options.quiet, "No progress lines on stderr");
 }
 
@@ -70,6 +86,10 @@ void resolve_train_options(TrainOptions& options) {
   if (options.b_core_given->count() > 0) options.params.b_core = options.b_core;
   if (options.retry_changed || options.never_retry)
     options.params.context_keys = options.retry_changed;
+  if (options.band_width_given->count() > 0) {
+    options.params.band_width = options.band_width;
+    options.params.band_widths.clear();
+  }
   trainer::check_parameters(options.params);
   trainer::check_load_options(options.load);
 }

@@ -24,6 +24,8 @@ struct TrainOptions {
   bool retry_changed = false;
   bool never_retry = false;
   bool no_repair = false;
+  double band_width = 0.0;
+  const CLI::Option* band_width_given = nullptr;
   std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all
   bool quiet = false;
 };

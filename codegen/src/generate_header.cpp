@@ -90,6 +90,15 @@ class Emitter {
     out << "};\n\n";
   }
 
+  // `inline constexpr int name[count] = {...};`, one line.
+  static void int_array(std::ostringstream& out, const std::string& name,
+                        const std::vector<int>& values, const std::string& doc) {
+    out << "/// " << doc << "\n";
+    out << "inline constexpr int " << name << "[kNumGaussians] = {";
+    for (std::size_t i = 0; i < values.size(); ++i) out << (i ? ", " : "") << values[i];
+    out << "};\n\n";
+  }
+
  private:
   ScalarType scalar_;
 };
@@ -120,7 +129,7 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
   }
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
-  const model::PackedModel packed = model::pack_model(model.target, model.gaussians, model.delta);
+  const model::PackedModel packed = model::pack_model(model);
   const bool is_float = options.scalar == ScalarType::kFloat;
   const Emitter emit(options.scalar);
 
@@ -164,6 +173,16 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
       << ";\n";
   out << "/// log(delta) + log(K): xi is in D iff log sum_k N_k >= this\n";
   out << "inline constexpr Scalar kLogDeltaK = " << emit.literal(packed.log_delta_k, "delta")
+      << ";\n";
+  const model::FieldSpec& field = model.field;
+  out << "/// the field: Eq. 10 as the paper (kPaper) or blended and speed-capped (kSmooth)\n";
+  out << "inline constexpr bmds::FieldForm kForm = bmds::FieldForm::"
+      << (field.smooth ? "kSmooth" : "kPaper") << ";\n";
+  out << "/// kSmooth: width of the band below D's edge, in log p\n";
+  out << "inline constexpr Scalar kBandWidth = " << emit.literal(field.band_width, "band_width")
+      << ";\n";
+  out << "/// kSmooth: |f| <= this (0: no cap)\n";
+  out << "inline constexpr Scalar kSpeedCap = " << emit.literal(field.speed_cap, "speed_cap")
       << ";\n\n";
 
   emit.array(out, "kTarget", "kDim", packed.target, per_line, 0, "",
@@ -186,15 +205,26 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
              "B^k = mu_v^k - A^k mu_x^k (Eq. 7)");
   emit.array(out, "kNormal", "kNumGaussians * kDim", packed.normal, per_line, per_gaussian(d), "G^",
              "v^k, unit normal of the hyperplane Phi^k along the motion (Eq. 14)");
+  emit.array(out, "kPlaneSlope", "kNumGaussians", packed.plane_slope, per_line, 0, "",
+             "kSmooth: slope of each plane's blend (0: a hard plane)");
+  Emitter::int_array(out, "kParent", packed.parent,
+                     "the next Gaussian towards the target (0-based; -1: G^1)");
+  Emitter::int_array(out, "kFirstChild", packed.first_child,
+                     "the first Gaussian whose parent this is (-1: none, a start)");
+  Emitter::int_array(out, "kNextSibling", packed.next_sibling,
+                     "the next Gaussian with the same parent (-1: none)");
 
   out << "using View = bmds::ModelView<Scalar, kDim, kNumGaussians>;\n";
   out << "using State = bmds::StateVector<Scalar, kDim>;\n";
   out << "using Evaluation = bmds::Evaluation<Scalar, kDim>;\n";
   out << "using IntegrationStep = bmds::IntegrationStep<Scalar, kDim>;\n\n";
   out << "/// The model as the runtime sees it (fixed-size: no heap anywhere).\n";
-  out << "inline constexpr View kModel{kDim,     kNumGaussians, kTarget, kMuX,   kInvChol,\n"
-         "                            kLogNorm, kA,            kB,      kNormal, kLogDeltaK};\n\n";
-  out << "/// f(xi) of Eq. 10 (bmds::evaluate). Real-time safe: yes.\n";
+  out << "inline constexpr View kModel{kDim,     kNumGaussians, kTarget,     kMuX,\n"
+         "                            kInvChol, kLogNorm,      kA,          kB,\n"
+         "                            kNormal,  kLogDeltaK,    kParent,     kFirstChild,\n"
+         "                            kNextSibling, kForm,     kBandWidth,  kPlaneSlope,\n"
+         "                            kSpeedCap};\n\n";
+  out << "/// f(xi): Eq. 10, or its continuous form (bmds::evaluate). Real-time safe: yes.\n";
   out << "inline Evaluation evaluate(const State& xi) noexcept { return bmds::evaluate(kModel, "
          "xi); }\n\n";
   out << "/// xi + dt_s f(xi), |f| limited to max_speed_per_s when > 0 (bmds::integrate_step).\n";

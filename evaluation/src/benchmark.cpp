@@ -13,6 +13,7 @@
 
 #include "bmds/evaluation/bm_model.hpp"
 #include "bmds/evaluation/dmp.hpp"
+#include "bmds/evaluation/field_metrics.hpp"
 #include "bmds/evaluation/gmr_em.hpp"
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/lwpr.hpp"
@@ -157,6 +158,44 @@ PathMetrics path_metrics(const MotionModel& m, const trainer::Demonstrations& de
           all ? sum.frechet / n : kNaN};
 }
 
+// Converged / all starts from a grid over the box x1.5 and x3 and random starts out to x10.
+double verified_wide(const MotionModel& m, const Box& box, const Eigen::VectorXd& target,
+                     int grid) {
+  int converged = 0, total = 0;
+  for (const double growth : {0.5, 2.0, 9.0}) {
+    VerifyOptions vo;
+    vo.box = enlarge(box, growth);
+    vo.target = target;
+    vo.coarse_grid = growth < 9.0 ? grid : 0;
+    vo.fine_grid = 0;
+    vo.random_starts = growth < 9.0 ? (box.min.size() == 2 ? 0 : grid * grid) : 64;
+    vo.time_limit_s = 60.0;
+    const VerifyReport r = verify(m, vo);
+    converged += r.converged();
+    total += r.total();
+  }
+  return static_cast<double>(converged) / total;
+}
+
+void measure_feel(const MotionModel& m, const trainer::Demonstrations& train, const Box& box,
+                  const Eigen::VectorXd& target, BenchmarkRow& row) {
+  FieldMetricsOptions fo;  // 10^4 speed probes, 32 lines of 3 x 10^4 steps, 64 + demos roll-outs
+  fo.grid = 100;
+  fo.lines = 16;
+  fo.rollout_grid = 8;
+  fo.box = enlarge(box, 2.0);
+  fo.target = target;
+  fo.length = box.diagonal();
+  demo_peaks(train, fo.peak_speed, fo.peak_acceleration);
+  std::vector<Eigen::VectorXd> starts;
+  for (const auto& demo : train) starts.push_back(demo.pos.col(0));
+  const FieldMetrics fm = measure_field(m, fo, starts);
+  row.max_speed = fm.max_speed;
+  row.max_jump = fm.max_jump;
+  row.max_rollout_speed = fm.max_rollout_speed;
+  row.max_acceleration = fm.max_acceleration;
+}
+
 trainer::Demonstrations slice(const trainer::Demonstrations& demos, size_t from, size_t to) {
   return trainer::Demonstrations(demos.begin() + static_cast<long>(from),
                                  demos.begin() + static_cast<long>(std::min(to, demos.size())));
@@ -253,6 +292,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
       const trainer::Demonstrations train = subsample(slice(demos, 0, n_train), 2);
       const trainer::Demonstrations test = subsample(slice(demos, n_train, 7), 2);
       const Eigen::VectorXd target = mean_end_point(train);
+      const Box train_box = demos_box(train);
       std::vector<Fitted> fitted = fit_all(train, o, shape + ", train/test", result.notes);
       for (const Fitted& f : fitted) {
         BenchmarkRow row;
@@ -273,6 +313,8 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
         row.edot_test = cosine_error(test_vel, test_pred);
         row.dtwd_train = path_metrics(*f.model, train, target, tolerance, false).dtw;
         row.dtwd_test = path_metrics(*f.model, test, target, tolerance, false).dtw;
+        measure_feel(*f.model, train, train_box, target, row);
+        row.verified_wide = verified_wide(*f.model, train_box, target, o.verify_grid);
         result.rows.push_back(row);
       }
     }
@@ -353,6 +395,52 @@ double median_of(const BenchmarkResult& r, const std::string& protocol, const st
   std::sort(values.begin(), values.end());
   const size_t n = values.size();
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// What a robot feels of each train/test model (field_metrics.hpp), per shape and as the worst
+// and the mean over shapes; "-" where a figure does not apply (a DMP is no field of position).
+void feel_tables(std::ostream& md, const BenchmarkResult& r, const std::vector<std::string>& shapes,
+                 const std::vector<std::string>& methods) {
+  const auto cells = [](const BenchmarkRow& x) {
+    return std::vector<double>{x.max_speed, x.max_rollout_speed, x.max_jump, x.max_acceleration,
+                               100.0 * x.verified_wide};
+  };
+  md << "\n## Train/test protocol: what a robot feels (relative to the training demos' peak "
+        "speed and acceleration)\n\nSpeed over the demos' box x3 and along roll-outs (16 x 16 "
+        "grid over the box x3 and the demos' starts), the largest velocity jump between points "
+        "1e-4 L apart, the largest acceleration along those roll-outs, and the converged starts "
+        "of a grid over the box x1.5 and x3 and of random starts out to x10.\n\n"
+        "| shape | method | speed (box x3) | speed (roll-outs) | jump | acceleration | "
+        "converged |\n|---|---|---:|---:|---:|---:|---:|\n";
+  const auto line = [&](const std::string& a, const std::string& b, const std::vector<double>& v) {
+    md << "| " << a << " | " << b << " | " << fmt(v[0], 2) << " | " << fmt(v[1], 2) << " | "
+       << fmt(v[2], 3) << " | " << fmt(v[3], 1) << " | " << fmt(v[4], 1) << "% |\n";
+  };
+  std::map<std::string, std::vector<std::vector<double>>> per_method;
+  for (const auto& s : shapes) {
+    for (const auto& m : methods) {
+      const BenchmarkRow* row = find(r, "train/test", s, m);
+      if (row == nullptr) continue;
+      line(s, m, cells(*row));
+      per_method[m].push_back(cells(*row));
+    }
+  }
+  for (const auto& m : methods) {
+    const auto& rows = per_method[m];
+    if (rows.empty()) continue;
+    std::vector<double> worst(5, kNaN), mean(5, kNaN);
+    for (const auto& v : rows) {
+      for (size_t i = 0; i < v.size(); ++i) {
+        if (std::isnan(v[i])) continue;
+        const bool first = std::isnan(worst[i]);
+        const bool is_worse = i == 4 ? v[i] < worst[i] : v[i] > worst[i];  // converged: lowest
+        if (first || is_worse) worst[i] = v[i];
+        mean[i] = (first ? 0.0 : mean[i]) + v[i] / static_cast<double>(rows.size());
+      }
+    }
+    line("**worst of " + std::to_string(rows.size()) + "**", m, worst);
+    line("**mean of " + std::to_string(rows.size()) + "**", m, mean);
+  }
 }
 
 }  // namespace
@@ -477,6 +565,7 @@ std::string benchmark_markdown(const BenchmarkResult& r) {
                        auto get) { return mean_of(res, p, m, get); });
   stat_rows("median", [](const BenchmarkResult& res, const std::string& p, const std::string& m,
                          auto get) { return median_of(res, p, m, get); });
+  feel_tables(md, r, shapes, methods);
   return md.str();
 }
 
@@ -485,7 +574,8 @@ std::string benchmark_csv(const BenchmarkResult& r) {
   csv << "protocol,shape,method,size,parameters,train_time_s,ebar,ebar_root_of_mean,ebar_moving,"
          "ebar_trainer,"
          "verified_fraction,sea,frechet,dtw_per_length,rmse_train,rmse_test,edot_train,"
-         "edot_test,dtwd_train,dtwd_test\n";
+         "edot_test,dtwd_train,dtwd_test,max_speed,max_rollout_speed,max_jump,max_acceleration,"
+         "verified_wide\n";
   csv << std::setprecision(9);
   auto num = [](double v) { return std::isnan(v) ? std::string() : fmt(v, 9); };
   for (const auto& row : r.rows) {
@@ -495,7 +585,9 @@ std::string benchmark_csv(const BenchmarkResult& r) {
         << "," << num(row.verified_fraction) << "," << num(row.sea) << "," << num(row.frechet)
         << "," << num(row.dtw_per_length) << "," << num(row.rmse_train) << "," << num(row.rmse_test)
         << "," << num(row.edot_train) << "," << num(row.edot_test) << "," << num(row.dtwd_train)
-        << "," << num(row.dtwd_test) << "\n";
+        << "," << num(row.dtwd_test) << "," << num(row.max_speed) << ","
+        << num(row.max_rollout_speed) << "," << num(row.max_jump) << ","
+        << num(row.max_acceleration) << "," << num(row.verified_wide) << "\n";
   }
   return csv.str();
 }

@@ -13,8 +13,7 @@ StateVector<double, Eigen::Dynamic> to_state(const Eigen::VectorXd& xi) {
 
 }  // namespace
 
-BmModel::BmModel(const model::ModelFile& model)
-    : file_(model), packed_(model::pack_model(model.target, model.gaussians, model.delta)) {}
+BmModel::BmModel(const model::ModelFile& model) : file_(model), packed_(model::pack_model(model)) {}
 
 int BmModel::num_parameters() const {
   const int dd = 2 * dim();

@@ -313,16 +313,11 @@ int run_scenario(const Options& o) {
     if (model.dim != katana::kJoints)
       bad_input(o.model + ": dim is " + std::to_string(model.dim) +
                 ", the Katana scenario needs 6 (joint space)");
-    const bmds::model::PackedModel packed =
-        bmds::model::pack_model(model.target, model.gaussians, model.delta);
+    const bmds::model::PackedModel packed = bmds::model::pack_model(model);
     // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
     // dynamic view, with the fixed-size vectors a generated header has.
     using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
-    const bmds::model::PackedView dynamic_view = packed.view();
-    const KatanaView view{
-        dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
-        dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,
-        dynamic_view.normal,   dynamic_view.log_delta_k};
+    const KatanaView view = bmds::view_as<KatanaView>(packed.view());
     std::printf("model %s: %d Gaussians\n", o.model.c_str(), view.num_gaussians);
     ModelViewField<KatanaView> field;
     field.view = &view;

@@ -82,6 +82,37 @@ class Reader {
   std::string file_;
 };
 
+// Version 2's "field" block; version 1 files are the paper's field (FieldSpec's defaults).
+FieldSpec read_field(const Reader& rd, const json& j) {
+  FieldSpec f;
+  const json& form = rd.member(j, "form", "field.");
+  if (!form.is_string() || (form != "paper" && form != "smooth"))
+    rd.fail("field.form", "expected \"paper\" or \"smooth\"");
+  f.smooth = form == "smooth";
+  f.band_width = rd.number(rd.member(j, "band_width", "field."), "field.band_width");
+  f.plane_softness = rd.number(rd.member(j, "plane_softness", "field."), "field.plane_softness");
+  f.speed_cap = rd.number(rd.member(j, "speed_cap", "field."), "field.speed_cap");
+  if (f.band_width < 0.0) rd.fail("field.band_width", "must be >= 0");
+  if (f.plane_softness < 0.0) rd.fail("field.plane_softness", "must be >= 0");
+  if (f.speed_cap < 0.0) rd.fail("field.speed_cap", "must be >= 0");
+  return f;
+}
+
+// The tree: parents[0] = -1, 0 <= parents[k] < k (Gaussians numbered from the target outwards).
+std::vector<int> read_parents(const Reader& rd, const json& j, size_t count) {
+  if (!j.is_array() || j.size() != count)
+    rd.fail("parents", "expected an array of " + std::to_string(count) + " integers");
+  std::vector<int> parents;
+  for (size_t k = 0; k < count; ++k) {
+    const std::string at = "parents[" + std::to_string(k) + "]";
+    const int up = rd.integer(j[k], at);
+    const bool ok = k == 0 ? up == -1 : up >= 0 && static_cast<size_t>(up) < k;
+    if (!ok) rd.fail(at, k == 0 ? "must be -1 (G^1 is the root)" : "must be within 0..k-1");
+    parents.push_back(up);
+  }
+  return parents;
+}
+
 }  // namespace
 
 std::string model_file_text(const ModelFile& model) {
@@ -94,11 +125,23 @@ std::string model_file_text(const ModelFile& model) {
                          {"v", vector_json(g.v)},
                          {"samples", json::array({g.first_sample, g.last_sample})}});
   }
-  const json doc = {{"format", kModelFormat}, {"version", model.version},
-                    {"dim", model.dim},       {"target", vector_json(model.target)},
-                    {"alpha", model.alpha},   {"delta", model.delta},
-                    {"gaussians", gaussians}, {"parameters", model.parameters},
-                    {"report", model.report}, {"input", model.input}};
+  const FieldSpec& f = model.field;
+  const json field = {{"form", f.smooth ? "smooth" : "paper"},
+                      {"band_width", f.band_width},
+                      {"plane_softness", f.plane_softness},
+                      {"speed_cap", f.speed_cap}};
+  json doc = {{"format", kModelFormat},
+              {"version", kModelFormatVersion},
+              {"dim", model.dim},
+              {"target", vector_json(model.target)},
+              {"alpha", model.alpha},
+              {"delta", model.delta},
+              {"field", field},
+              {"gaussians", gaussians},
+              {"parameters", model.parameters},
+              {"report", model.report},
+              {"input", model.input}};
+  if (!model.parents.empty()) doc["parents"] = model.parents;
   return doc.dump(1) + "\n";
 }
 
@@ -122,9 +165,9 @@ ModelFile read_model_file(const std::string& path) {
   }
   ModelFile model;
   model.version = rd.integer(rd.member(doc, "version", ""), "version");
-  if (model.version != kModelFormatVersion) {
+  if (model.version < 1 || model.version > kModelFormatVersion) {
     rd.fail("version", "unsupported version " + std::to_string(model.version) +
-                           " (this build reads " + std::to_string(kModelFormatVersion) + ")");
+                           " (this build reads 1 to " + std::to_string(kModelFormatVersion) + ")");
   }
   model.dim = rd.integer(rd.member(doc, "dim", ""), "dim");
   if (model.dim < 1 || model.dim > 12) rd.fail("dim", "must be between 1 and 12");
@@ -152,6 +195,9 @@ ModelFile read_model_file(const std::string& path) {
     }
     model.gaussians.push_back(std::move(rec));
   }
+  if (model.version >= 2) model.field = read_field(rd, rd.member(doc, "field", ""));
+  if (doc.contains("parents"))
+    model.parents = read_parents(rd, doc.at("parents"), gaussians.size());
   if (doc.contains("parameters")) model.parameters = doc.at("parameters");
   if (doc.contains("report")) model.report = doc.at("report");
   if (doc.contains("input")) model.input = doc.at("input");

@@ -103,7 +103,7 @@ struct Sampler {
     for (int i = 0; i < d; ++i) x_squared += x[i] * x[i];
     if (x_squared == 0.0) return;  // (a), checked exactly elsewhere
     ++report.condition_b_points;
-    const double value = condition_b(view, e.region - 1, x, e.velocity.data()).value;
+    const double value = condition_b(view, subregion_of(e), x, e.velocity.data()).value;
     if (!(value > 0)) fail('b', x, e.region, value);
   }
 
@@ -186,8 +186,8 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
                number_text(max_eig) + " >= 0");
   }
 
-  const PackedModel packed = pack_model(model.target, model.gaussians, model.delta);
-  const PackedView view = packed.view();
+  const model::PackedModel packed = model::pack_model(model);
+  const model::PackedView view = packed.view();
   // (a): the evaluated blend at the target vanishes (up to rounding), in Omega^1 and D.
   {
     const double zero[kMaxDim] = {};

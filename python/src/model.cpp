@@ -182,7 +182,7 @@ ModelHandle::ModelHandle(model::ModelFile model, std::string bytes, std::string 
   model::ValidationOptions structure;  // the structural checks only; codegen samples
   structure.samples_per_gaussian = 0;
   model::validate_model(file, origin, structure);
-  packed = model::pack_model(file.target, file.gaussians, file.delta);
+  packed = model::pack_model(file);
 }
 
 ModelHandle ModelHandle::load(const std::string& path) {

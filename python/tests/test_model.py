@@ -144,13 +144,17 @@ def test_bad_states_are_input_errors(chain):
     assert issubclass(bmds.InputError, ValueError)
 
 
-def test_save_writes_the_file_format_byte_for_byte(chain, tmp_path):
-    path = tmp_path / "copy.json"
-    chain.save(str(path))
-    assert path.read_bytes() == CHAIN.read_bytes()
-    again = bmds.Model.load(str(path))
-    assert again.text == chain.text
-    assert np.array_equal(again.velocity(chain.target + 0.1), chain.velocity(chain.target + 0.1))
+def test_save_writes_the_file_format_byte_for_byte(tmp_path):
+    # The fixture is a version-1 file: it loads as the paper's field and is saved as version 2.
+    first, second = tmp_path / "first.json", tmp_path / "second.json"
+    model = bmds.Model.load(str(CHAIN))
+    model.save(str(first))
+    again = bmds.Model.load(str(first))
+    again.save(str(second))
+    assert first.read_bytes() == second.read_bytes()
+    assert again.text == first.read_text()
+    assert '"version": 2' in again.text and '"form": "paper"' in again.text
+    assert np.array_equal(again.velocity(model.target + 0.1), model.velocity(model.target + 0.1))
 
 
 @pytest.mark.parametrize("scalar", ["double", "float"])

@@ -16,9 +16,26 @@ using View = bmds::ModelView<double, kD, 1>;
 
 struct OneGaussian {
   double target[kD], mu[kD] = {}, inv_chol[kD * kD] = {}, log_norm[1], a[kD * kD] = {}, b[kD] = {},
-                     normal[kD] = {};
+                     normal[kD] = {}, slope[1] = {};
+  int parent[1] = {-1}, first_child[1] = {-1}, next_sibling[1] = {-1};
   View view() const {
-    return View{kD, 1, target, mu, inv_chol, log_norm, a, b, normal, -1e300};  // D: everywhere
+    return View{kD,
+                1,
+                target,
+                mu,
+                inv_chol,
+                log_norm,
+                a,
+                b,
+                normal,
+                -1e300,  // D: everywhere
+                parent,
+                first_child,
+                next_sibling,
+                bmds::FieldForm::kPaper,
+                0.0,
+                slope,
+                0.0};
   }
   OneGaussian() {
     for (int i = 0; i < kD; ++i) {

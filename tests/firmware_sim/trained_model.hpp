@@ -41,11 +41,8 @@ std::unique_ptr<TrainedModel<N>> train_on_csv(const std::string& csv,
   auto m = std::make_unique<TrainedModel<N>>();
   m->result = bmds::trainer::train(demos, bmds::trainer::TrainParameters{});
   const bmds::model::ModelFile& model = m->result.model;
-  m->packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
-  const bmds::model::PackedView d = m->packed.view();
-  m->view = typename TrainedModel<N>::View{d.dim,      d.num_gaussians, d.target, d.mu_x,
-                                           d.inv_chol, d.log_norm,      d.A,      d.B,
-                                           d.normal,   d.log_delta_k};
+  m->packed = bmds::model::pack_model(model);
+  m->view = bmds::view_as<typename TrainedModel<N>::View>(m->packed.view());
   return m;
 }
 

@@ -9,7 +9,7 @@
 #include "bmds/runtime/integrate.hpp"
 #include "bmds/runtime/model_view.hpp"
 
-static_assert(bmds::kRuntimeFormatVersion == 1, "random3: header generated for another runtime format; regenerate it with bmds codegen");
+static_assert(bmds::kRuntimeFormatVersion == 2, "random3: header generated for another runtime format; regenerate it with bmds codegen");
 
 namespace random3 {
 
@@ -24,6 +24,12 @@ inline constexpr Scalar kAlpha = 0x1p-1;
 inline constexpr Scalar kLogDelta = 0x1.ac6b67279c227p-2;
 /// log(delta) + log(K): xi is in D iff log sum_k N_k >= this
 inline constexpr Scalar kLogDeltaK = 0x1.1ae5ccb644846p+1;
+/// the field: Eq. 10 as the paper (kPaper) or blended and speed-capped (kSmooth)
+inline constexpr bmds::FieldForm kForm = bmds::FieldForm::kPaper;
+/// kSmooth: width of the band below D's edge, in log p
+inline constexpr Scalar kBandWidth = 0x0p+0;
+/// kSmooth: |f| <= this (0: no cap)
+inline constexpr Scalar kSpeedCap = 0x0p+0;
 
 /// xi*, the attractor, in the original coordinates
 inline constexpr Scalar kTarget[kDim] = {
@@ -220,16 +226,34 @@ inline constexpr Scalar kNormal[kNumGaussians * kDim] = {
     0x1.e55ad9babe82ep-1, -0x1.460360c217eep-2, 0x1.dde6deb50a504p-9,
 };
 
+/// kSmooth: slope of each plane's blend (0: a hard plane)
+inline constexpr Scalar kPlaneSlope[kNumGaussians] = {
+    0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0,
+    0x0p+0, 0x0p+0,
+};
+
+/// the next Gaussian towards the target (0-based; -1: G^1)
+inline constexpr int kParent[kNumGaussians] = {-1, 0, 1, 2, 3, 4};
+
+/// the first Gaussian whose parent this is (-1: none, a start)
+inline constexpr int kFirstChild[kNumGaussians] = {1, 2, 3, 4, 5, -1};
+
+/// the next Gaussian with the same parent (-1: none)
+inline constexpr int kNextSibling[kNumGaussians] = {-1, -1, -1, -1, -1, -1};
+
 using View = bmds::ModelView<Scalar, kDim, kNumGaussians>;
 using State = bmds::StateVector<Scalar, kDim>;
 using Evaluation = bmds::Evaluation<Scalar, kDim>;
 using IntegrationStep = bmds::IntegrationStep<Scalar, kDim>;
 
 /// The model as the runtime sees it (fixed-size: no heap anywhere).
-inline constexpr View kModel{kDim,     kNumGaussians, kTarget, kMuX,   kInvChol,
-                            kLogNorm, kA,            kB,      kNormal, kLogDeltaK};
+inline constexpr View kModel{kDim,     kNumGaussians, kTarget,     kMuX,
+                            kInvChol, kLogNorm,      kA,          kB,
+                            kNormal,  kLogDeltaK,    kParent,     kFirstChild,
+                            kNextSibling, kForm,     kBandWidth,  kPlaneSlope,
+                            kSpeedCap};
 
-/// f(xi) of Eq. 10 (bmds::evaluate). Real-time safe: yes.
+/// f(xi): Eq. 10, or its continuous form (bmds::evaluate). Real-time safe: yes.
 inline Evaluation evaluate(const State& xi) noexcept { return bmds::evaluate(kModel, xi); }
 
 /// xi + dt_s f(xi), |f| limited to max_speed_per_s when > 0 (bmds::integrate_step).

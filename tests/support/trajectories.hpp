@@ -23,7 +23,7 @@ struct Rollouts {
 /// max_time_s; converged when |xi - target| < radius.
 inline Rollouts rollouts(const model::ModelFile& model, const std::vector<Eigen::VectorXd>& starts,
                          double radius, double dt_max_s, double max_time_s) {
-  const model::PackedModel packed = model::pack_model(model.target, model.gaussians, model.delta);
+  const model::PackedModel packed = model::pack_model(model);
   const model::PackedView view = packed.view();
   const Eigen::VectorXcd lambda =
       Eigen::EigenSolver<Eigen::MatrixXd>(model.gaussians.front().A, false).eigenvalues();

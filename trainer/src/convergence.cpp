@@ -31,28 +31,52 @@ IntegrationSettings integration_settings(const Mixture& model, const Preprocesse
   return s;
 }
 
+namespace {
+
+// d <= 2: a grid (per_side points per axis) over the demo box x factor.
+void add_grid_starts(const PreprocessedDemos& demos, double factor, int per_side,
+                     std::vector<Eigen::VectorXd>& starts) {
+  Eigen::VectorXd lo, hi;
+  enlarged_box(demos, factor, lo, hi);
+  const int d = demos.dim;
+  for (int p = 0; p < (d == 1 ? per_side : per_side * per_side); ++p) {
+    Eigen::VectorXd x(d);
+    x[0] = lo[0] + (hi[0] - lo[0]) * (p % per_side) / (per_side - 1);
+    if (d == 2) x[1] = lo[1] + (hi[1] - lo[1]) * (p / per_side) / (per_side - 1);
+    starts.push_back(x);
+  }
+}
+
+void add_random_starts(const PreprocessedDemos& demos, double factor, int count, std::uint64_t seed,
+                       std::vector<Eigen::VectorXd>& starts) {
+  Eigen::VectorXd lo, hi;
+  enlarged_box(demos, factor, lo, hi);
+  Random rng(seed);
+  for (int p = 0; p < count; ++p) {
+    Eigen::VectorXd x(demos.dim);
+    for (int j = 0; j < demos.dim; ++j) x[j] = rng.uniform(lo[j], hi[j]);
+    starts.push_back(x);
+  }
+}
+
+}  // namespace
+
 std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
                                                 const TrainParameters& params, std::uint64_t seed) {
   std::vector<Eigen::VectorXd> starts = demos.starts;
-  Eigen::VectorXd lo, hi;
-  enlarged_box(demos, 1.5, lo, hi);
-  const int d = demos.dim;
-  if (d <= 2) {
-    const int n = params.convergence_grid;
-    const int total = d == 1 ? n : n * n;
-    for (int p = 0; p < total; ++p) {
-      Eigen::VectorXd x(d);
-      x[0] = lo[0] + (hi[0] - lo[0]) * (p % n) / (n - 1);
-      if (d == 2) x[1] = lo[1] + (hi[1] - lo[1]) * (p / n) / (n - 1);
-      starts.push_back(x);
-    }
+  const bool planar = demos.dim <= 2;
+  if (planar) {
+    add_grid_starts(demos, 1.5, params.convergence_grid, starts);
   } else {
-    Random rng(seed);
-    for (int p = 0; p < params.convergence_random; ++p) {
-      Eigen::VectorXd x(d);
-      for (int j = 0; j < d; ++j) x[j] = rng.uniform(lo[j], hi[j]);
-      starts.push_back(x);
+    add_random_starts(demos, 1.5, params.convergence_random, seed, starts);
+  }
+  if (params.smooth_field) {  // the field is defined everywhere, and so is its certificate
+    if (planar) {
+      add_grid_starts(demos, 3.0, params.convergence_grid, starts);
+    } else {
+      add_random_starts(demos, 3.0, params.convergence_random, seed + 1, starts);
     }
+    add_random_starts(demos, 10.0, params.convergence_random, seed + 2, starts);
   }
   return starts;
 }

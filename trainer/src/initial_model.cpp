@@ -40,7 +40,8 @@ std::string check_initial_model(InitialModel& initial, StabilityChecker& checker
   StabilityResult& r = initial.checks;
   r = checker.check_core(initial.model, {}, false, 0, nullptr, nullptr, &initial.mesh);
   initial.edge = checker.edge_seeds(initial.model, params.edge_points);
-  checker.check_edge(initial.model, initial.edge, 30, r);
+  checker.check_edge_or_band(initial.model, initial.edge, 30,
+                             integration_settings(initial.model, demos, params), r);
   // DEVIATION (docs/interpretation.md): a few check points where the initial model already
   // violates (b) (at most 1%, at the periphery of D) are reported and may not grow in number.
   if (!r.core_passed(r.b.checked / 100)) return core_failure(r);

@@ -30,9 +30,11 @@ void count_rejection(Verdict verdict, RejectionCounts& counts) {
 }
 
 MergeStep::MergeStep(MixtureBuilder& builder, StabilityChecker& checker,
-                     const TrainParameters& params, double e_max, long allowed_d2)
+                     const PreprocessedDemos& demos, const TrainParameters& params, double e_max,
+                     long allowed_d2)
     : builder_(builder),
       checker_(checker),
+      demos_(demos),
       params_(params),
       e_max_(e_max),
       allowed_d2_(allowed_d2) {}
@@ -61,7 +63,8 @@ Verdict MergeStep::check(const MergeState& now, int i, MergeState& next) {
     return Verdict::kC;
   }
   next.edge = now.edge;  // warm start of the projection
-  checker_.check_edge(next.model, next.edge, 6, r);
+  checker_.check_edge_or_band(next.model, next.edge, 6,
+                              integration_settings(next.model, demos_, params_), r);
   return r.d2.failed > allowed_d2_ ? Verdict::kD2 : Verdict::kAccepted;
 }
 

@@ -10,7 +10,8 @@ MixtureBuilder::MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemo
     : aligned_(aligned),
       params_(params),
       fit_{aligned, params, demos.diag, demos.v_max},
-      training_(training_points(aligned)) {}
+      training_(training_points(aligned)),
+      field_(field_spec(params, demos.v_max)) {}
 
 std::vector<SampleRange> MixtureBuilder::initial_ranges() const {
   const int t = aligned_.num_samples;
@@ -74,7 +75,18 @@ model::GaussianRecord MixtureBuilder::fit(const SampleRange& range, bool target)
 
 Mixture MixtureBuilder::finish(std::vector<model::GaussianRecord> gs) {
   set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
-  return assemble(std::move(gs), params_.alpha, training_);
+  return assemble(std::move(gs), params_.alpha, training_, field_);
+}
+
+model::FieldSpec field_spec(const TrainParameters& params, double v_max) {
+  model::FieldSpec field;
+  field.smooth = params.smooth_field;
+  if (field.smooth) {
+    field.band_width = params.band_width;
+    field.plane_softness = params.plane_softness;
+    field.speed_cap = params.speed_cap * v_max;
+  }
+  return field;
 }
 
 }  // namespace bmds::trainer

@@ -68,6 +68,12 @@ void check_parameters(const TrainParameters& p) {
   whole("--restarts", p.restarts, 1, 100);
   whole("repair_rounds", p.repair_rounds, 0, 50);
   real("repair_factor", p.repair_factor, 1.0, 10.0);
+  real("--plane-softness", p.plane_softness, 0.0, 10.0);
+  real("--speed-cap", p.speed_cap, 0.0, 1000.0);
+  real("--band-width", p.band_width, 0.0, 100.0);
+  if (p.band_widths.size() > 16)
+    refuse("--band-widths", "0..16 candidates", static_cast<double>(p.band_widths.size()));
+  for (const double w : p.band_widths) real("--band-widths", w, 0.0, 100.0);
 }
 
 }  // namespace bmds::trainer

@@ -27,7 +27,7 @@ Restart::Restart(MixtureBuilder& builder, TrainingChecks& checks, const InitialM
       demos_(demos),
       params_(params),
       progress_(progress),
-      step_(builder, checks.check, params, initial.e_max, initial.checks.d2.failed) {}
+      step_(builder, checks.check, demos, params, initial.e_max, initial.checks.d2.failed) {}
 
 RestartOutcome Restart::run(int restart) {
   Random rng(Random::mix(params_.seed) + static_cast<std::uint64_t>(restart));

@@ -73,13 +73,14 @@ double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* l
 
 }  // namespace
 
-model::PackedState motion_direction(const Mixture& model, int region, const model::PackedState& x) {
+model::PackedState motion_direction(const Mixture& model, Subregion region,
+                                    const model::PackedState& x) {
   const int d = model.packed.dim;
-  if (region == 0) return -x;
-  if (region == model.size() - 1)
-    return Eigen::Map<const Eigen::VectorXd>(model.packed.normal.data() + region * d, d);
-  const Eigen::Map<const Eigen::VectorXd> lo(model.packed.mu_x.data() + region * d, d);
-  const Eigen::Map<const Eigen::VectorXd> hi(model.packed.mu_x.data() + (region + 1) * d, d);
+  if (region.lower == 0) return -x;
+  if (region.upper < 0)
+    return Eigen::Map<const Eigen::VectorXd>(model.packed.normal.data() + region.lower * d, d);
+  const Eigen::Map<const Eigen::VectorXd> lo(model.packed.mu_x.data() + region.lower * d, d);
+  const Eigen::Map<const Eigen::VectorXd> hi(model.packed.mu_x.data() + region.upper * d, d);
   return lo - hi;
 }
 
@@ -168,8 +169,8 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
     const Vec x = table_.points().col(p);
     const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
     const Vec& f = ev.velocity;
-    const int region = ev.region - 1;
-    if (region == 0 && x.norm() <= tiny) continue;
+    const Subregion region = subregion_of(ev);
+    if (region.lower == 0 && x.norm() <= tiny) continue;
     const long failed_before = result.b.failed;
     const auto b = model::condition_b(view, region, x.data(), f.data());
     const double relative = tally(result.b, b.value, b.scale);
@@ -215,11 +216,17 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
       const int nearest = nearest_gaussian(log_n.data(), num_k);
       if (nearest != k || !in_domain(view, log_n.data(), nearest)) continue;  // not active here
       Eigen::VectorXd f(d), f_other(d);
-      region_velocity(view, k, x.data(), log_n.data(), f.data());
-      region_velocity(view, k - 1, x.data(), log_n.data(), f_other.data());
       const long failed_before = result.c.failed;
-      tally(result.c, g.v.dot(f), f.norm());
-      tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
+      if (model.packed.field.smooth) {  // the blended field crosses the plane as one
+        f = evaluate_with_log_densities(view, x.data(), log_n.data()).velocity;
+        tally(result.c, g.v.dot(f), f.norm());
+      } else {
+        const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
+        region_velocity(view, before, x.data(), log_n.data(), f.data());
+        region_velocity(view, past, x.data(), log_n.data(), f_other.data());
+        tally(result.c, g.v.dot(f), f.norm());
+        tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
+      }
       if (result.c.failed > failed_before &&
           (result.c_failed_planes.empty() || result.c_failed_planes.back() != k)) {
         result.c_failed_planes.push_back(k);
@@ -258,6 +265,7 @@ Eigen::MatrixXd StabilityChecker::failing_points(const Mixture& model) {
 }
 
 EdgeVerdicts StabilityChecker::edge_seeds(const Mixture& model, int count) {
+  if (model.packed.field.smooth) return band_points(model, count);
   const auto columns = table_.columns(model.gaussians, model.packed);
   const int num_k = model.size();
   const double log_delta = std::log(model.delta);
@@ -279,6 +287,12 @@ EdgeVerdicts StabilityChecker::edge_seeds(const Mixture& model, int count) {
 
 void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
                                   StabilityResult& result) const {
+  if (model.packed.field.smooth) {  // no edge to slide on: the band's condition instead
+    edge = band_points(model, static_cast<int>(edge.points.cols()));
+    check_band(model, edge, result);
+    result.d2 = result.g_local;
+    return;
+  }
   const model::PackedView view = model.view();
   const int d = view.dim;
   const int num_k = model.size();
@@ -308,7 +322,7 @@ void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int 
     ++result.edge_points;
     // Inside dynamics at the edge (as if in D) against the fallback A^1 xi outside.
     const int nearest = nearest_gaussian(log_n.data(), num_k);
-    const int region = subregion(view, x.data(), nearest);
+    const Subregion region = subregion(view, x.data(), log_n.data(), nearest);
     Vec f_in(d), f_out(d);
     region_velocity(view, region, x.data(), log_n.data(), f_in.data());
     detail::affine(view, 0, x.data(), false, f_out.data());  // the fallback A^1 xi
@@ -318,6 +332,82 @@ void StabilityChecker::check_edge(const Mixture& model, EdgeVerdicts& edge, int 
     const Vec sliding = (b * f_in - a * f_out) / (b - a);    // Filippov, tangent to the edge
     const Vec dir = motion_direction(model, region, x);
     tally(result.d2, sliding.dot(dir), sliding.norm() * dir.norm());
+  }
+}
+
+EdgeVerdicts StabilityChecker::band_points(const Mixture& model, int count) const {
+  // Radial samples of each G^k, round robin, at the Mahalanobis radius where N_k alone would
+  // put log p at a uniform level within the band: log N_k - log K = log delta - w u, u in (0, 1).
+  const model::PackedView view = model.view();
+  const int d = view.dim;
+  const int num_k = model.size();
+  const double w = model.packed.field.band_width;
+  const double log_delta = model.packed.log_delta_k - std::log(static_cast<double>(num_k));
+  Random rng(set_.seed ^ 0xb4d5ULL);
+  EdgeVerdicts band;
+  band.points.resize(d, count);
+  for (int n = 0; n < count; ++n) {
+    const int k = n % num_k;
+    const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
+    const double level = log_delta - w * rng.uniform();
+    const double r2 = 2.0 * (view.log_norm[k] - std::log(static_cast<double>(num_k)) - level);
+    Eigen::VectorXd u(d);
+    for (int i = 0; i < d; ++i) u[i] = rng.normal();
+    const Eigen::MatrixXd lower = g.sigma.topLeftCorner(d, d).llt().matrixL();
+    band.points.col(n) = g.mu.head(d) + lower * (u.normalized() * std::sqrt(std::max(r2, 0.0)));
+  }
+  return band;
+}
+
+void StabilityChecker::check_edge_or_band(const Mixture& model, EdgeVerdicts& edge,
+                                          int newton_iterations,
+                                          const IntegrationSettings& integration,
+                                          StabilityResult& result) const {
+  if (!model.packed.field.smooth) {
+    check_edge(model, edge, newton_iterations, result);
+    return;
+  }
+  edge = band_points(model, static_cast<int>(edge.points.cols()));
+  BandVerdicts stalled;
+  check_band(model, edge, result, &stalled);
+  const ConvergenceResult from = simulate(model, stalled.stalled, integration);
+  result.d2 = ConditionCount{};
+  result.d2.checked = result.g_local.checked;
+  result.d2.failed = from.starts - from.converged;
+  if (result.d2.failed > 0 && result.first_failure.empty()) {
+    std::ostringstream os;
+    os << "(g): the trajectory from the band point (" << from.failed.front().transpose()
+       << ") does not reach the target";
+    result.first_failure = os.str();
+  }
+}
+
+void StabilityChecker::check_band(const Mixture& model, const EdgeVerdicts& band,
+                                  StabilityResult& result, BandVerdicts* stalled) const {
+  const model::PackedView view = model.view();
+  const int d = view.dim;
+  std::vector<double> log_n(static_cast<size_t>(model.size()));
+  std::vector<double> weights(static_cast<size_t>(model.size()));
+  Vec gradient(d);
+  result.edge_points = 0;
+  result.g_local = ConditionCount{};
+  for (Eigen::Index p = 0; p < band.points.cols(); ++p) {
+    const Vec x = band.points.col(p);
+    const auto ev = evaluate_centred(view, x.data());
+    if (!(ev.domain_weight > 0.0 && ev.domain_weight < 1.0)) continue;  // not in the band
+    ++result.edge_points;
+    log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient);
+    const Vec& f = ev.velocity;
+    // (g): along the chain as (b) in its subregion, towards the target (xi . f < 0) or into D
+    // (grad log p . f > 0); any of them will do.
+    const auto along = model::condition_b(view, subregion_of(ev), x.data(), f.data());
+    const double towards = -x.dot(f) / (x.norm() * f.norm());
+    const double inwards = gradient.dot(f) / (gradient.norm() * f.norm());
+    const double chain = along.scale > 0.0 ? along.value / along.scale : -1.0;
+    const double progress = f.norm() > 0.0 ? std::max({chain, towards, inwards}) : -1.0;
+    const long failed_before = result.g_local.failed;
+    tally(result.g_local, progress, 1.0);
+    if (result.g_local.failed > failed_before && stalled) stalled->stalled.push_back(x);
   }
 }
 

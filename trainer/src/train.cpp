@@ -5,6 +5,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "bmds/trainer/band_selection.hpp"
 #include "bmds/trainer/check_set.hpp"
 #include "bmds/trainer/initial_model.hpp"
 #include "bmds/trainer/patterns.hpp"
@@ -112,8 +113,7 @@ std::vector<RestartOutcome> run_restarts(Restart& restarts, int count,
 // Everything but the validation and the warnings.
 void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
                  const TrainingChecks& checks, const std::vector<RestartOutcome>& outcomes,
-                 const RestartOutcome& best, TrainingReport& report) {
-  const Mixture& final_model = best.model;
+                 const RestartOutcome& best, const Mixture& final_model, TrainingReport& report) {
   report.e_max = initial.e_max;
   const CheckSet& set = checks.check.check_set();
   report.check_set = {set.kind, set.points.cols() - set.added, set.added, set.seed};
@@ -146,6 +146,7 @@ model::ModelFile model_file(const PreprocessedDemos& pre, const Mixture& final_m
   file.alpha = report.parameters.alpha;
   file.delta = final_model.delta;
   file.gaussians = final_model.gaussians;
+  file.field = final_model.packed.field;
   record_training(report, file);
   return file;
 }
@@ -172,13 +173,19 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   const std::vector<RestartOutcome> outcomes =
       run_restarts(restarts, params.restarts, out.warnings);
   const RestartOutcome& best = best_restart(outcomes, params);
-  report.validation = validate(best.model, initial.model, pre, aligned, params, out.warnings,
+  Mixture final_model = best.model;
+  if (final_model.packed.field.smooth && !params.band_widths.empty()) {
+    report.band =
+        select_band(final_model, builder, pre, aligned, params, checks.check, checks.starts);
+    if (progress) progress("band width " + std::to_string(report.band.width));
+  }
+  report.validation = validate(final_model, initial.model, pre, aligned, params, out.warnings,
                                report.a1_max_sym_eigenvalue);
-  fill_report(pre, initial, checks, outcomes, best, report);
+  fill_report(pre, initial, checks, outcomes, best, final_model, report);
   report.certificate = certify(report.validation, best.convergence);
   report.demos = static_cast<int>(demos.size());
   report.warnings = out.warnings;
-  out.model = model_file(pre, best.model, report);
+  out.model = model_file(pre, final_model, report);
   out.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return out;

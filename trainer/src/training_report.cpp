@@ -81,6 +81,21 @@ json repair_json(const RepairReport& r) {
           {"gaussians", gaussians}};
 }
 
+json band_json(const BandReport& band) {
+  json candidates = json::array();
+  for (const BandCandidate& c : band.candidates) {
+    json one = {{"band_width", c.width}, {"lodo_error", c.lodo_error}, {"checked", c.checked}};
+    if (c.checked) {
+      one["certified"] = c.certified;
+      one["g"] = count_json(c.g);
+      one["converged"] = c.converged;
+      one["starts"] = c.starts;
+    }
+    candidates.push_back(one);
+  }
+  return {{"band_width", band.width}, {"candidates", candidates}};
+}
+
 json parameters_json(const TrainingReport& r) {
   const TrainParameters& p = r.parameters;
   return {{"T", p.num_samples},
@@ -113,7 +128,12 @@ json parameters_json(const TrainingReport& r) {
           {"retry_changed", p.context_keys.value_or(false)},
           {"repair", p.repair},
           {"repair_rounds", p.repair_rounds},
-          {"repair_factor", p.repair_factor}};
+          {"repair_factor", p.repair_factor},
+          {"smooth_field", p.smooth_field},
+          {"plane_softness", p.plane_softness},
+          {"speed_cap", p.speed_cap},
+          {"band_width", p.band_width},
+          {"band_widths", p.band_widths}};
 }
 
 json report_json(const TrainingReport& r) {
@@ -140,6 +160,7 @@ json report_json(const TrainingReport& r) {
           {"validation", validation_json(r.validation)},
           {"certificate", certificate_json(r.certificate)},
           {"convergence", convergence_json(r.convergence)},
+          {"band_selection", band_json(r.band)},
           {"preprocessing",
            {{"dropped_leading", r.dropped_leading}, {"dropped_stationary", r.dropped_stationary}}},
           {"box_min", vector_json(r.box_min)},

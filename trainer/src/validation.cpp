@@ -1,6 +1,7 @@
 #include "bmds/trainer/validation.hpp"
 
 #include "bmds/trainer/check_set.hpp"
+#include "bmds/trainer/convergence.hpp"
 #include "bmds/trainer/stability.hpp"
 
 namespace bmds::trainer {
@@ -39,7 +40,8 @@ ValidationReport validate(const Mixture& final_model, const Mixture& initial,
   StabilityResult r =
       validator.check_core(final_model, {}, false, 0, nullptr, nullptr, &final_verdicts);
   EdgeVerdicts edge = validator.edge_seeds(final_model, params.edge_points);
-  validator.check_edge(final_model, edge, 30, r);
+  validator.check_edge_or_band(final_model, edge, 30,
+                               integration_settings(final_model, demos, params), r);
   a1_max_sym_eigenvalue = r.a1_max_sym_eig;
   out.a = r.a_holds;
   out.e = r.e_holds;

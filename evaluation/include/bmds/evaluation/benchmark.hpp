@@ -35,6 +35,7 @@ struct BenchmarkOptions {
 
 /// One method on one shape under one protocol. NaN marks a metric that does not apply.
 struct BenchmarkRow {
+  static constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
   std::string protocol, shape, method;
   int size = 0, parameters = 0;
   double train_time_s = 0.0;
@@ -45,6 +46,14 @@ struct BenchmarkRow {
   double sea = 0.0, frechet = 0.0, dtw_per_length = 0.0;  // paper, mean over demos
   double rmse_train = 0.0, rmse_test = 0.0, edot_train = 0.0, edot_test = 0.0;  // train/test
   double dtwd_train = 0.0, dtwd_test = 0.0;                                     // train/test
+  // train/test: what a robot feels (field_metrics.hpp), relative to the training demos' peaks:
+  // speed over the demos' box x3 and along roll-outs, velocity jump between points 1e-4 L
+  // apart, acceleration along roll-outs; NaN where the model is not a field of position (DMP).
+  double max_speed = kNoValue, max_jump = kNoValue, max_rollout_speed = kNoValue;
+  double max_acceleration = kNoValue;
+  /// train/test: converged starts / all of a 16 x 16 grid over the box x1.5 and x3 each and
+  /// 64 random starts in the box x10 (d = 2; d > 2: 256 random starts in each box)
+  double verified_wide = kNoValue;
 };
 
 struct BenchmarkResult {

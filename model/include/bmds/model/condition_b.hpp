@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "bmds/runtime/model_view.hpp"
+#include "bmds/runtime/evaluate.hpp"
 
 namespace bmds::model {
 
@@ -44,21 +44,21 @@ typename View::Scalar mahalanobis_rate(const View& view, int k, const typename V
 
 }  // namespace detail
 
-/// Condition (b) at a target-centred x of subregion `region` (0-based: Omega^(region+1)),
-/// where the dynamics give f:
-///   Omega^1:  -x . f                      (the flow approaches the target), scale |x| |f|;
-///   Omega^K:  v^K . f                     (the flow runs along the motion), scale |f|;
-///   between:  rate_(k+1) - rate_k, rate_j = (x - mu_x^j)^T (Sxx^j)^-1 f (the flow approaches
-///             G^(k+1)'s centre faster than G^k's), scale the sum of both rates' scales.
+/// Condition (b) at a target-centred x of `region` (the pair G^lower, G^upper, or G^lower's own
+/// dynamics at a start), where the dynamics give f; for a chain, Omega^(lower+1):
+///   pairs with G^1 (Omega^1):  -x . f     (the flow approaches the target), scale |x| |f|;
+///   a start (Omega^K):  v^K . f           (the flow runs along the motion), scale |f|;
+///   between:  rate_upper - rate_lower, rate_j = (x - mu_x^j)^T (Sxx^j)^-1 f (the flow
+///             approaches G^upper's centre faster than G^lower's), scale both rates' scales.
 /// Sums run in index order, so every caller gets the same bits for the same input.
 template <typename View>
-ConditionB<typename View::Scalar> condition_b(const View& view, int region,
+ConditionB<typename View::Scalar> condition_b(const View& view, Subregion region,
                                               const typename View::Scalar* x,
                                               const typename View::Scalar* f) {
   using Scalar = typename View::Scalar;
   const int d = View::Dim == Eigen::Dynamic ? view.dim : View::Dim;
   ConditionB<Scalar> out;
-  if (region == 0) {
+  if (region.lower == 0) {
     Scalar dot = 0, xx = 0, ff = 0;
     for (int i = 0; i < d; ++i) {
       dot += x[i] * f[i];
@@ -67,8 +67,8 @@ ConditionB<typename View::Scalar> condition_b(const View& view, int region,
     }
     out.value = -dot;
     out.scale = std::sqrt(xx) * std::sqrt(ff);
-  } else if (region == view.num_gaussians - 1) {
-    const Scalar* v = view.normal + region * d;
+  } else if (region.upper < 0) {
+    const Scalar* v = view.normal + region.lower * d;
     Scalar dot = 0, ff = 0;
     for (int i = 0; i < d; ++i) {
       dot += v[i] * f[i];
@@ -78,8 +78,8 @@ ConditionB<typename View::Scalar> condition_b(const View& view, int region,
     out.scale = std::sqrt(ff);
   } else {
     Scalar scale_next = 0, scale_here = 0;
-    const Scalar next = detail::mahalanobis_rate(view, region + 1, x, f, &scale_next);
-    const Scalar here = detail::mahalanobis_rate(view, region, x, f, &scale_here);
+    const Scalar next = detail::mahalanobis_rate(view, region.upper, x, f, &scale_next);
+    const Scalar here = detail::mahalanobis_rate(view, region.lower, x, f, &scale_here);
     out.value = next - here;
     out.scale = scale_next + scale_here;
   }

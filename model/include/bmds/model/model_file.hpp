@@ -10,7 +10,16 @@
 namespace bmds::model {
 
 inline constexpr const char* kModelFormat = "bmds-model";
-inline constexpr int kModelFormatVersion = 1;
+inline constexpr int kModelFormatVersion = 2;
+
+/// How the runtime turns the Gaussians into a field (runtime/model_view.hpp, FieldForm).
+/// Version-1 files have no such block: they are the paper's field.
+struct FieldSpec {
+  bool smooth = false;          ///< false: Eq. 10 as the paper (FieldForm::kPaper)
+  double band_width = 0.0;      ///< w: the band below D's edge, in log p (smooth only)
+  double plane_softness = 0.0;  ///< plane blend half-width, in stds of Sxx^k along v^k; 0: hard
+  double speed_cap = 0.0;       ///< |f| <= this, in state units per second; 0: no cap
+};
 
 /// One Gaussian G^k of the final mixture, in target-centred coordinates.
 struct GaussianRecord {
@@ -29,7 +38,11 @@ struct ModelFile {
   Eigen::VectorXd target;                 ///< xi*, original coordinates
   double alpha = 0.5;                     ///< delta = alpha * min of p over the training points
   double delta = 0.0;                     ///< the domain threshold on p (Eq. 4): D = {p >= delta}
-  std::vector<GaussianRecord> gaussians;  ///< G^1 (target) ... G^K (start)
+  std::vector<GaussianRecord> gaussians;  ///< G^1 (target) first; a chain: ... G^K (start)
+  /// parents[k]: index of the next Gaussian towards the target (-1 for G^1). Empty: one chain,
+  /// parents[k] = k - 1, which is what every single-pattern model is.
+  std::vector<int> parents;
+  FieldSpec field;
   nlohmann::json parameters = nlohmann::json::object();  ///< training parameters
   nlohmann::json report = nlohmann::json::object();      ///< training report
   nlohmann::json input = nlohmann::json::object();       ///< input files and their sha256

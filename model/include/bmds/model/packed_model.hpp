@@ -23,15 +23,23 @@ struct PackedModel {
   int num_gaussians = 0;
   std::vector<double> target, mu_x, inv_chol, log_norm, A, B, normal;
   double log_delta_k = 0.0;
+  std::vector<int> parent, first_child, next_sibling;
+  FieldSpec field;
+  std::vector<double> plane_slope;
 
   /// A view over this storage; valid while *this lives and is not modified.
   PackedView view() const;
 };
 
-/// Packs Gaussians (G^1 first) with the domain threshold delta. Throws std::invalid_argument
-/// when a position covariance is not SPD or shapes disagree.
+/// Packs Gaussians (G^1 first) with the domain threshold delta, the field's form and the tree
+/// (`parents` as ModelFile::parents; empty: a chain). Throws std::invalid_argument when a
+/// position covariance is not SPD, shapes disagree or `parents` is not a tree rooted at G^1.
 PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<GaussianRecord>& gaussians,
-                       double delta);
+                       double delta, const FieldSpec& field = {},
+                       const std::vector<int>& parents = {});
+
+/// pack_model of everything a model file holds.
+PackedModel pack_model(const ModelFile& model);
 
 /// The log-density data of one Gaussian alone (used to update a packed model in place).
 void pack_gaussian(const GaussianRecord& gaussian, int index, PackedModel& packed);

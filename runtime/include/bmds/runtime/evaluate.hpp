@@ -7,19 +7,24 @@
 // order of floating-point operations is then the same on every compiler and target, which is
 // what makes outputs bit-identical (together with -ffp-contract=off and portable_exp).
 //
-// Interpretation of Eq. 10 (docs/interpretation.md):
+// Interpretation of Eq. 10 for a chain (docs/interpretation.md; a tree of chains generalizes
+// "k + 1" to the children of G^k, see subregion()):
 //   j = argmax_k N(xi; mu_x^k, Sxx^k)                       (ties: the lowest k)
 //   xi in Omega^j if j = 1 or v^j . (xi - mu_x^j) <= 0, else xi in Omega^(j-1)
 //   D = { xi : p(xi) >= delta },  p = (1/K) sum_k N_k        (Eq. 4, one threshold)
 //   f(xi) = sum over the pair (k, k+1) of h (A xi + B), h renormalized over the pair, in Omega^k
 //         = A^K xi + B^K                                     in Omega^K
 //         = A^1 xi                                           outside D
+// That is the kPaper form. The kSmooth form (an EXTENSION) blends the same pieces continuously
+// and caps the speed: smooth_velocity() below.
 #pragma once
 
+#include <cmath>
 #include <limits>
 
 #include "bmds/runtime/model_view.hpp"
 #include "bmds/runtime/portable_exp.hpp"
+#include "bmds/runtime/portable_log.hpp"
 
 namespace bmds {
 
@@ -35,8 +40,15 @@ enum class Status : unsigned char {
 template <typename Scalar, int Dim>
 struct Evaluation {
   StateVector<Scalar, Dim> velocity;
-  int region = 0;          ///< k in 1..K when xi is in Omega^k; 0 outside D (fallback A^1 xi)
+  /// The subregion of Eq. 10's rule at xi: 1 + the 0-based index of its lower Gaussian (k in
+  /// 1..K for Omega^k of a chain); 0 where f is A^1 xi alone (outside D; kSmooth: below the band).
+  int region = 0;
+  /// 1 + the 0-based index of the subregion's upper Gaussian (k + 1 in Omega^k of a chain); 0 at
+  /// a start Gaussian's own dynamics (Omega^K) and where region is 0.
+  int branch = 0;
   bool in_domain = false;  ///< xi in D
+  /// The weight of the in-D formula in f: 1 in D, 0 outside the band (or outside D, kPaper).
+  Scalar domain_weight = 0;
   Status status = Status::kOk;
 };
 
@@ -156,71 +168,285 @@ inline bool in_domain(const View& model, const typename View::Scalar* log_n, int
   return false;
 }
 
-/// The subregion (0-based: Omega^(k+1) for return value k) that contains x, given its nearest
-/// Gaussian j: Omega^j unless x is already past the hyperplane Phi^j, v^j.(x - mu_x^j) > 0,
-/// in which case Omega^(j-1). Meaningful inside D only. Real-time safe.
-template <typename View>
-inline int subregion(const View& model, const typename View::Scalar* x, int nearest) noexcept {
-  using Scalar = typename View::Scalar;
-  if (nearest == 0) return 0;
-  const int d = detail::dim_of(model);
-  const Scalar* mu = model.mu_x + nearest * d;
-  const Scalar* v = model.normal + nearest * d;
-  Scalar along = 0;
-  for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
-  return along > Scalar(0) ? nearest - 1 : nearest;
+/// The dynamics that drive a subregion: the pair of G^lower and its upstream neighbour
+/// G^upper (Omega^(lower+1) of a chain, upper = lower + 1), or, at a start Gaussian, G^lower's
+/// own dynamics (upper = -1: Omega^K of a chain). Indices are 0-based.
+struct Subregion {
+  int lower = 0;
+  int upper = -1;
+};
+
+/// The subregion an evaluation reports (Evaluation::region and ::branch). Real-time safe.
+template <typename Scalar, int Dim>
+inline Subregion subregion_of(const Evaluation<Scalar, Dim>& e) noexcept {
+  return Subregion{e.region - 1, e.branch - 1};
 }
 
-/// The dynamics that drive subregion `region` (0-based) at x, written to out[d]:
-/// Omega^K: A^K x + B^K; Omega^k: the pair G^k, G^(k+1) blended by their weights renormalized
-/// over the pair (Eq. 7 on two Gaussians). Real-time safe.
+/// The subregion that contains x, given its nearest Gaussian j (Eq. 10, our reading): the pair
+/// (G^parent(j), G^j) once x is past the hyperplane Phi^j, v^j.(x - mu_x^j) > 0; otherwise the
+/// pair of G^j and its upstream neighbour of highest density (ties: the first), or G^j's own
+/// dynamics when j is a start. G^1 has no plane. For a chain: Omega^j before Phi^j, Omega^(j-1)
+/// past it. Meaningful inside D only. Real-time safe.
 template <typename View>
-inline void region_velocity(const View& model, int region, const typename View::Scalar* x,
+inline Subregion subregion(const View& model, const typename View::Scalar* x,
+                           const typename View::Scalar* log_n, int nearest) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = detail::dim_of(model);
+  const int up = model.parent[nearest];
+  if (up >= 0) {
+    const Scalar* mu = model.mu_x + nearest * d;
+    const Scalar* v = model.normal + nearest * d;
+    Scalar along = 0;
+    for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
+    if (along > Scalar(0)) return Subregion{up, nearest};
+  }
+  int best = model.first_child[nearest];
+  for (int c = best; c >= 0; c = model.next_sibling[c]) {
+    if (log_n[c] > log_n[best]) best = c;
+  }
+  return Subregion{nearest, best};
+}
+
+namespace detail {
+
+/// The two weights of G^lower and G^upper renormalized over the pair (Eq. 7 on two Gaussians),
+/// from their log densities, written as 1 / (1 + e) so that neither overflows.
+template <typename Scalar>
+inline void pair_weights(Scalar log_lower, Scalar log_upper, Scalar& w_lower,
+                         Scalar& w_upper) noexcept {
+  const Scalar gap = log_upper - log_lower;
+  if (gap > Scalar(0)) {
+    const Scalar e = portable_exp(-gap);
+    w_upper = Scalar(1) / (Scalar(1) + e);
+    w_lower = e * w_upper;
+  } else {
+    const Scalar e = portable_exp(gap);
+    w_lower = Scalar(1) / (Scalar(1) + e);
+    w_upper = e * w_lower;
+  }
+}
+
+}  // namespace detail
+
+/// The dynamics that drive subregion `region` at x, written to out[d]: G^lower's own A x + B at
+/// a start; otherwise the pair G^lower, G^upper blended by their weights renormalized over the
+/// pair (Eq. 7 on two Gaussians). Real-time safe.
+template <typename View>
+inline void region_velocity(const View& model, Subregion region, const typename View::Scalar* x,
                             const typename View::Scalar* log_n,
                             typename View::Scalar* out) noexcept {
   using Scalar = typename View::Scalar;
   const int d = detail::dim_of(model);
-  if (region == model.num_gaussians - 1) {
-    detail::affine(model, region, x, true, out);
+  if (region.upper < 0) {
+    detail::affine(model, region.lower, x, true, out);
     return;
   }
-  const Scalar gap = log_n[region + 1] - log_n[region];
-  Scalar w_lo, w_hi;  // weights of G^k and G^(k+1)
-  if (gap > Scalar(0)) {
-    const Scalar e = portable_exp(-gap);
-    w_hi = Scalar(1) / (Scalar(1) + e);
-    w_lo = e * w_hi;
-  } else {
-    const Scalar e = portable_exp(gap);
-    w_lo = Scalar(1) / (Scalar(1) + e);
-    w_hi = e * w_lo;
-  }
+  Scalar w_lo, w_hi;
+  detail::pair_weights(log_n[region.lower], log_n[region.upper], w_lo, w_hi);
   Scalar f_lo[max_dim_of(View::Dim)];
   Scalar f_hi[max_dim_of(View::Dim)];
-  detail::affine(model, region, x, true, f_lo);
-  detail::affine(model, region + 1, x, true, f_hi);
+  detail::affine(model, region.lower, x, true, f_lo);
+  detail::affine(model, region.upper, x, true, f_hi);
   for (int i = 0; i < d; ++i) out[i] = w_lo * f_lo[i] + w_hi * f_hi[i];
 }
 
-/// Eq. 10 for a finite, target-centred state x, given log N_k(x) for every k (as log_density
-/// computes them). Split from evaluate() so that the trainer can cache the densities of the
-/// Gaussians a merge did not change; the arithmetic is the same. Real-time safe.
+namespace detail {
+
+/// Eq. 10 as the paper has it, given every log N_k(x): the subregion's dynamics inside D, the
+/// globally stable A^1 xi outside. Real-time safe.
+template <typename View>
+inline void paper_velocity(const View& model, const typename View::Scalar* x,
+                           const typename View::Scalar* log_n,
+                           Evaluation<typename View::Scalar, View::Dim>& result) noexcept {
+  const int nearest = nearest_gaussian(log_n, model.num_gaussians);
+  result.in_domain = in_domain(model, log_n, nearest);
+  if (!result.in_domain) {
+    affine(model, 0, x, false, result.velocity.data());
+    result.region = 0;
+    return;
+  }
+  const Subregion region = subregion(model, x, log_n, nearest);
+  result.region = region.lower + 1;
+  result.branch = region.upper + 1;
+  region_velocity(model, region, x, log_n, result.velocity.data());
+}
+
+/// 3 t^2 - 2 t^3 on [0, 1]: rises from 0 to 1 with zero slope at both ends, so the band's
+/// blend is continuously differentiable across its two edges.
+template <typename Scalar>
+inline Scalar smoothstep(Scalar t) noexcept {
+  if (!(t > Scalar(0))) return Scalar(0);
+  if (!(t < Scalar(1))) return Scalar(1);
+  return t * t * (Scalar(3) - Scalar(2) * t);
+}
+
+/// The share of G^k's weight that has passed its hyperplane: 0 before, 1 past, and in between
+/// across the band |v^k.(x - mu_x^k)| < 1 / plane_slope[k] a smoothstep of the signed distance
+/// (compact: outside the band the rule is exactly the paper's); a step when the slope is 0.
+template <typename View>
+inline typename View::Scalar past_plane(const View& model, int k,
+                                        const typename View::Scalar* x) noexcept {
+  using Scalar = typename View::Scalar;
+  if (model.parent[k] < 0) return Scalar(0);  // G^1: no plane
+  const int d = dim_of(model);
+  const Scalar* mu = model.mu_x + k * d;
+  const Scalar* v = model.normal + k * d;
+  Scalar along = 0;
+  for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
+  const Scalar slope = model.plane_slope[k];
+  if (slope == Scalar(0)) return along > Scalar(0) ? Scalar(1) : Scalar(0);
+  return smoothstep(Scalar(0.5) * (slope * along + Scalar(1)));
+}
+
+/// out += weight * (the dynamics of `region`).
+template <typename View>
+inline void add_region(const View& model, Subregion region, typename View::Scalar weight,
+                       const typename View::Scalar* x, const typename View::Scalar* log_n,
+                       typename View::Scalar* out) noexcept {
+  using Scalar = typename View::Scalar;
+  Scalar f[max_dim_of(View::Dim)];
+  region_velocity(model, region, x, log_n, f);
+  for (int i = 0; i < dim_of(model); ++i) out[i] += weight * f[i];
+}
+
+/// A Gaussian whose density is this far below the nearest one takes no part in the blend: its
+/// weight would be below 1e-10 (float: 1e-7) of the total, far below what a velocity shows.
+template <typename Scalar>
+inline constexpr Scalar kNegligibleBlendLog = sizeof(Scalar) == 4 ? Scalar(-16) : Scalar(-23);
+
+/// Sum of the weights of G^k's children.
+template <typename View>
+inline typename View::Scalar children_weight(const View& model, int k,
+                                             const typename View::Scalar* weight) noexcept {
+  typename View::Scalar sum = 0;
+  for (int c = model.first_child[k]; c >= 0; c = model.next_sibling[c]) sum += weight[c];
+  return sum;
+}
+
+/// EXTENSION (docs/interpretation.md): Eq. 10's subregion logic with its switches blended.
+/// Every Gaussian's posterior h_k = N_k / sum_j N_j (the soft "nearest") is shared between the
+/// subregion past its plane (the pair with its parent), with the weight past_plane(k), and the
+/// subregions before it (the pairs with its children, split by their densities, or its own
+/// dynamics at a start). f_D = sum over subregions of weight x dynamics; with hard planes and a
+/// one-hot posterior this is exactly Eq. 10. Returns sum_k exp(l_k - l_max) over the Gaussians
+/// that take part. Real-time safe.
+template <typename View>
+inline typename View::Scalar blended_velocity(const View& model, const typename View::Scalar* x,
+                                              const typename View::Scalar* log_n, int nearest,
+                                              typename View::Scalar* out) noexcept {
+  using Scalar = typename View::Scalar;
+  const int num_k = model.num_gaussians;
+  const Scalar log_max = log_n[nearest];
+  Scalar weight[View::MaxK];  // exp(l_k - l_max), 0 when negligible
+  Scalar past[View::MaxK];    // past_plane(k) where weight[k] > 0
+  Scalar sum = 0;
+  for (int k = 0; k < num_k; ++k) {
+    const Scalar gap = log_n[k] - log_max;
+    weight[k] = gap < kNegligibleBlendLog<Scalar> ? Scalar(0) : portable_exp(gap);
+    past[k] = weight[k] > Scalar(0) ? past_plane(model, k, x) : Scalar(0);
+    sum += weight[k];
+  }
+  for (int i = 0; i < dim_of(model); ++i) out[i] = 0;
+  for (int k = 0; k < num_k; ++k) {
+    if (!(weight[k] > Scalar(0))) continue;
+    const Scalar h = weight[k] / sum;
+    const int up = model.parent[k];
+    if (up >= 0) {
+      // The pair (G^up, G^k): G^k's share past its plane, and the part of G^up's share before
+      // its plane that falls to G^k among G^up's children.
+      Scalar share = h * past[k];
+      if (weight[up] > Scalar(0))
+        share += weight[up] / sum * (Scalar(1) - past[up]) *
+                 (weight[k] / children_weight(model, up, weight));
+      if (share > Scalar(0)) add_region(model, Subregion{up, k}, share, x, log_n, out);
+    }
+    // G^k's share before its plane with no child to give it to: a start, or children whose
+    // weights are all negligible (every pair with them is then G^k's own dynamics).
+    if (children_weight(model, k, weight) == Scalar(0)) {
+      const Scalar before = h * (Scalar(1) - past[k]);
+      if (before > Scalar(0)) add_region(model, Subregion{k, -1}, before, x, log_n, out);
+    }
+  }
+  return sum;
+}
+
+/// Rescales f to |f| <= cap (f * cap / max(cap, |f|)): a positive continuous factor, so the
+/// paths of the field and where they end are unchanged; only how fast they are followed.
+template <typename Scalar>
+inline void cap_speed(Scalar* f, int d, Scalar cap) noexcept {
+  Scalar largest = 0;  // |f| = largest * |f / largest|: no overflow for any finite f
+  for (int i = 0; i < d; ++i) {
+    const Scalar magnitude = f[i] < Scalar(0) ? -f[i] : f[i];
+    if (magnitude > largest) largest = magnitude;
+  }
+  if (!(largest > Scalar(0))) return;
+  Scalar sum = 0;
+  for (int i = 0; i < d; ++i) sum += (f[i] / largest) * (f[i] / largest);
+  const Scalar norm = largest * std::sqrt(sum);
+  if (!(norm > cap)) return;
+  const Scalar scale = cap / norm;
+  for (int i = 0; i < d; ++i) f[i] *= scale;
+}
+
+/// EXTENSION (docs/interpretation.md): the continuous field. Inside D, the blended Eq. 10; in
+/// the band log delta - w < log p < log delta, beta f_D + (1 - beta) A^1 xi with
+/// beta = smoothstep((log p - log delta + w) / w); below the band, A^1 xi (as the paper outside
+/// D); then |f| capped. Real-time safe.
+template <typename View>
+inline void smooth_velocity(const View& model, const typename View::Scalar* x,
+                            const typename View::Scalar* log_n,
+                            Evaluation<typename View::Scalar, View::Dim>& result) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = dim_of(model);
+  const int nearest = nearest_gaussian(log_n, model.num_gaussians);
+  const Scalar log_max = log_n[nearest];
+  Scalar* f = result.velocity.data();
+  // u = log p - log delta = log_max + log sum_k exp(l_k - log_max) - log(delta K); the sum is
+  // at most K, so log_max + log_count_bound(K) bounds u from above without the sum.
+  const Scalar u_bound = log_max + log_count_bound<Scalar>(model.num_gaussians) - model.log_delta_k;
+  Scalar beta = 0;
+  for (int i = 0; i < d; ++i) f[i] = 0;
+  if (log_max > -std::numeric_limits<Scalar>::infinity() && u_bound > -model.band_width) {
+    // The sum over the Gaussians that take part: log p is then low by at most K e^-23 relative,
+    // which moves the band's edges by as much in log p.
+    const Scalar sum = blended_velocity(model, x, log_n, nearest, f);
+    const Scalar u = log_max + portable_log(sum) - model.log_delta_k;
+    result.in_domain = u >= Scalar(0);
+    beta = result.in_domain       ? Scalar(1)
+           : model.band_width > 0 ? smoothstep((u + model.band_width) / model.band_width)
+                                  : Scalar(0);
+    const Subregion region = subregion(model, x, log_n, nearest);
+    result.region = region.lower + 1;
+    result.branch = region.upper + 1;
+  }
+  result.domain_weight = beta;
+  if (beta < Scalar(1)) {
+    Scalar fallback[max_dim_of(View::Dim)];
+    affine(model, 0, x, false, fallback);
+    for (int i = 0; i < d; ++i) f[i] = beta * f[i] + (Scalar(1) - beta) * fallback[i];
+    if (beta == Scalar(0)) result.region = result.branch = 0;
+  }
+  if (model.speed_cap > Scalar(0)) cap_speed(f, d, model.speed_cap);
+}
+
+}  // namespace detail
+
+/// f(xi) for a finite, target-centred state x, given log N_k(x) for every k (as log_density
+/// computes them): Eq. 10 for a kPaper view, the continuous field for kSmooth. Split from
+/// evaluate() so that the trainer can cache the densities of the Gaussians a merge did not
+/// change; the arithmetic is the same. Real-time safe.
 template <typename View>
 inline Evaluation<typename View::Scalar, View::Dim> evaluate_with_log_densities(
     const View& model, const typename View::Scalar* x,
     const typename View::Scalar* log_n) noexcept {
   Evaluation<typename View::Scalar, View::Dim> result;
   result.velocity.resize(detail::dim_of(model));
-  const int nearest = nearest_gaussian(log_n, model.num_gaussians);
-  result.in_domain = in_domain(model, log_n, nearest);
-  if (!result.in_domain) {  // outside D: the globally stable fallback A^1 xi
-    detail::affine(model, 0, x, false, result.velocity.data());
-    result.region = 0;
-    return result;
+  if (model.form == FieldForm::kSmooth) {
+    detail::smooth_velocity(model, x, log_n, result);
+  } else {
+    detail::paper_velocity(model, x, log_n, result);
+    result.domain_weight = result.in_domain ? 1 : 0;
   }
-  const int region = subregion(model, x, nearest);
-  result.region = region + 1;
-  region_velocity(model, region, x, log_n, result.velocity.data());
   return result;
 }
 
@@ -267,7 +493,9 @@ inline Evaluation<typename View::Scalar, View::Dim> evaluate(
     Evaluation<Scalar, View::Dim> result;
     result.velocity.setZero(d);
     result.region = 1;
+    result.branch = model.first_child[0] + 1;  // for a tree: its first chain
     result.in_domain = true;
+    result.domain_weight = 1;
     return result;
   }
   return evaluate_centred(model, x);

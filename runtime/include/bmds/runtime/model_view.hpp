@@ -5,16 +5,28 @@
 // and a constexpr view over them. The evaluator (evaluate.hpp) only ever sees this view, so the
 // trainer certifies exactly the arithmetic that ships.
 //
-// All arrays are row-major and in target-centred coordinates, Gaussians ordered from the target
-// (k = 1, index 0) to the start (k = K, index K-1).
+// All arrays are row-major and in target-centred coordinates. G^1 (index 0) sits at the target;
+// the Gaussians form a tree rooted at G^1 (`parent`, `first_child`, `next_sibling`): one chain
+// G^1 ... G^K per demonstrated pattern, so a single pattern is the paper's chain, parent(k) =
+// k - 1, G^K at the start.
 #pragma once
 
 #include <Eigen/Core>
+#include <type_traits>
 
 namespace bmds {
 
 /// Version of the runtime's data layout; generated headers static_assert against it.
-inline constexpr int kRuntimeFormatVersion = 1;
+inline constexpr int kRuntimeFormatVersion = 2;
+
+/// Which field the view describes (docs/interpretation.md).
+enum class FieldForm : unsigned char {
+  /// Eq. 10 as the paper has it: hard subregions, f = A^1 xi outside D, no speed limit.
+  kPaper = 0,
+  /// EXTENSION: Eq. 10's subregions and D's edge blended smoothly (a continuous field), then
+  /// rescaled to |f| <= speed_cap.
+  kSmooth = 1,
+};
 
 /// Largest state dimension the project supports (2-D handwriting up to 12 joints).
 inline constexpr int kMaxDim = 12;
@@ -37,16 +49,38 @@ struct ModelView {
   static constexpr int Dim = Dim_;
   static constexpr int MaxK = MaxK_;
 
-  int dim;                 ///< d; equals Dim when Dim is fixed
-  int num_gaussians;       ///< K, 1 <= K <= MaxK
-  const Scalar* target;    ///< [d] xi*, in the original coordinates
-  const Scalar* mu_x;      ///< [K][d] position means mu_x^k
-  const Scalar* inv_chol;  ///< [K][d][d] W^k = L^-1 with Sxx^k = L L^T (lower triangular)
-  const Scalar* log_norm;  ///< [K] log of N's normalizer: -d/2 log(2 pi) - log det L
-  const Scalar* A;         ///< [K][d][d] A^k = Svx^k (Sxx^k)^-1 (Eq. 7)
-  const Scalar* B;         ///< [K][d] B^k = mu_v^k - A^k mu_x^k (Eq. 7)
-  const Scalar* normal;    ///< [K][d] v^k, unit normal of the hyperplane Phi^k (Eq. 14)
-  Scalar log_delta_k;      ///< log(delta) + log(K): xi is in D iff log sum_k N_k >= this
+  int dim;                  ///< d; equals Dim when Dim is fixed
+  int num_gaussians;        ///< K, 1 <= K <= MaxK
+  const Scalar* target;     ///< [d] xi*, in the original coordinates
+  const Scalar* mu_x;       ///< [K][d] position means mu_x^k
+  const Scalar* inv_chol;   ///< [K][d][d] W^k = L^-1 with Sxx^k = L L^T (lower triangular)
+  const Scalar* log_norm;   ///< [K] log of N's normalizer: -d/2 log(2 pi) - log det L
+  const Scalar* A;          ///< [K][d][d] A^k = Svx^k (Sxx^k)^-1 (Eq. 7)
+  const Scalar* B;          ///< [K][d] B^k = mu_v^k - A^k mu_x^k (Eq. 7)
+  const Scalar* normal;     ///< [K][d] v^k, unit normal of the hyperplane Phi^k (Eq. 14)
+  Scalar log_delta_k;       ///< log(delta) + log(K): xi is in D iff log sum_k N_k >= this
+  const int* parent;        ///< [K] the next Gaussian towards the target; -1 for G^1
+  const int* first_child;   ///< [K] the first Gaussian whose parent this is; -1: none (a start)
+  const int* next_sibling;  ///< [K] the next Gaussian with the same parent; -1: none
+  FieldForm form;
+  /// kSmooth: the band below D's edge, in log p, over which f turns from Eq. 10 into A^1 xi.
+  Scalar band_width;
+  /// kSmooth: [K] slope of G^k's plane blend, 1 / (softness x std of Sxx^k along v^k); 0: a
+  /// hard plane (as the paper). Unused for G^1, which has no plane.
+  const Scalar* plane_slope;
+  /// kSmooth: |f| is scaled down to at most this (a positive rescaling: paths unchanged).
+  Scalar speed_cap;
 };
+
+/// The same model data through another view type of the same scalar (e.g. the trainer's
+/// dynamic view as a fixed-dimension one); the caller checks that dim and K fit. Real-time safe.
+template <typename To, typename From>
+constexpr To view_as(const From& v) noexcept {
+  static_assert(std::is_same_v<typename To::Scalar, typename From::Scalar>, "same scalar type");
+  return To{
+      v.dim,        v.num_gaussians, v.target,      v.mu_x,   v.inv_chol,    v.log_norm,     v.A,
+      v.B,          v.normal,        v.log_delta_k, v.parent, v.first_child, v.next_sibling, v.form,
+      v.band_width, v.plane_slope,   v.speed_cap};
+}
 
 }  // namespace bmds

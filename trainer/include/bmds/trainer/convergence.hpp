@@ -38,7 +38,8 @@ IntegrationSettings integration_settings(const Mixture& model, const Preprocesse
                                          const TrainParameters& params);
 
 /// Starts of the final convergence check (target-centred): every demo's first point, then in
-/// d <= 2 a grid over the demo box x 1.5, in d > 2 random starts in it.
+/// d <= 2 a grid over the demo box x 1.5, in d > 2 random starts in it. For the smooth field
+/// also a grid (d > 2: random starts) over the box x 3 and random starts in the box x 10.
 std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
                                                 const TrainParameters& params, std::uint64_t seed);
 

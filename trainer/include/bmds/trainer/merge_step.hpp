@@ -29,8 +29,8 @@ void count_rejection(Verdict verdict, RejectionCounts& counts);
 class MergeStep {
  public:
   /// `allowed_d2`: the edge points where the initial model fails (d2); no merge may exceed it.
-  MergeStep(MixtureBuilder& builder, StabilityChecker& checker, const TrainParameters& params,
-            double e_max, long allowed_d2);
+  MergeStep(MixtureBuilder& builder, StabilityChecker& checker, const PreprocessedDemos& demos,
+            const TrainParameters& params, double e_max, long allowed_d2);
 
   /// Merges Gaussians i and i+1 of `now`. `next` receives the candidate and its verdicts
   /// (complete only when accepted), `error` its e_bar.
@@ -41,6 +41,7 @@ class MergeStep {
 
   MixtureBuilder& builder_;
   StabilityChecker& checker_;
+  const PreprocessedDemos& demos_;
   const TrainParameters& params_;
   double e_max_;
   long allowed_d2_;

@@ -18,8 +18,10 @@ struct Mixture {
   int size() const { return static_cast<int>(gaussians.size()); }
 };
 
-/// Packs the Gaussians and sets delta from the training points (the aligned samples).
-Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha,
-                 DensityTable& training);
+/// Packs the Gaussians for `field` and sets delta from the training points (the aligned
+/// samples). For a smooth field, G^1's bias is then re-solved so that f(0) = 0 (condition (a)):
+/// G^1's bias on entry is the paper's pair construction.
+Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha, DensityTable& training,
+                 const model::FieldSpec& field = {});
 
 }  // namespace bmds::trainer

@@ -47,6 +47,8 @@ class MixtureBuilder {
 
   /// The ranges passed to raise_regularization, with their scales, in sample order.
   std::vector<std::pair<SampleRange, double>> raised() const;
+  /// The field the mixtures are built for (its band width: the one merging runs with).
+  const model::FieldSpec& field() const { return field_; }
 
  private:
   model::GaussianRecord fit(const SampleRange& range, bool target);
@@ -58,6 +60,11 @@ class MixtureBuilder {
   DensityTable training_;
   double a1_radius_ = 0.0;
   std::map<int, std::pair<int, double>> raised_;  ///< range first -> (range last, scale)
+  model::FieldSpec field_;
 };
+
+/// The field of the parameters: the paper's, or the smooth one with its speed cap in state units
+/// (the parameter is a multiple of the demos' peak speed `v_max`).
+model::FieldSpec field_spec(const TrainParameters& params, double v_max);
 
 }  // namespace bmds::trainer

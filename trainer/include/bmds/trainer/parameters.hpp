@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 namespace bmds::trainer {
 
@@ -46,6 +47,15 @@ struct TrainParameters {
   bool repair = true;          ///< off: such a model is refused, as in the paper
   int repair_rounds = 8;       ///< rounds of raising the regularization of the Gaussians involved
   double repair_factor = 1.5;  ///< per round, on their rho_x
+  // The field. Default: the paper's Eq. 10. `smooth_field` (EXTENSION, docs/interpretation.md):
+  // Eq. 10's pieces blended continuously, a band instead of a wall at D's edge, the speed capped.
+  bool smooth_field = false;
+  double plane_softness = 1.0;  ///< plane blends span +- this many stds of Sxx^k along v^k
+  double speed_cap = 1.2;       ///< |f| <= this x the demos' peak speed; 0: no cap
+  double band_width = 2.0;      ///< w while merging (in D the field does not depend on it)
+  /// Candidates for the final w, chosen by LODO error subject to the certificate (empty: keep
+  /// band_width).
+  std::vector<double> band_widths = {2.0, 4.0, 8.0, 16.0, 32.0};
   // Merging (Algorithm 1).
   std::uint64_t seed = 1;
   int restarts = 3;

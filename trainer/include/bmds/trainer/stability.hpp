@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/check_set.hpp"
+#include "bmds/trainer/convergence.hpp"
 #include "bmds/trainer/density_table.hpp"
 #include "bmds/trainer/mixture.hpp"
 #include "bmds/trainer/parameters.hpp"
@@ -23,7 +25,10 @@ struct StabilityResult {
   double b_worst = 0.0;         ///< most negative value / scale among the (b) failures
   ConditionCount c;             ///< (c) v^k . f > 0 on the active part of Phi^k, Omega^k side
   ConditionCount c_other_side;  ///< the same with Omega^(k-1)'s dynamics (reported only)
-  ConditionCount d2;            ///< (d2) sliding on the edge of D runs along the motion
+  ConditionCount d2;            ///< (d2) sliding on the edge of D runs along the motion; kSmooth:
+                                ///< (g), band points without local progress whose trajectory
+                                ///< does not reach the target
+  ConditionCount g_local;       ///< kSmooth: (g)'s local test on the band points
   long edge_points = 0;         ///< edge points that the Newton projection reached
   bool e_holds = false;         ///< (e) sym(A^1) negative definite
   double a1_max_sym_eig = 0.0;  ///< largest eigenvalue of sym(A^1)
@@ -49,6 +54,11 @@ struct MeshVerdicts {
 /// The edge of D for (d2): the points, projected onto p = delta for the last model checked.
 struct EdgeVerdicts {
   Eigen::MatrixXd points;  ///< d x E, target-centred
+};
+
+/// kSmooth: the band points where f makes no local progress, for the trajectories from them.
+struct BandVerdicts {
+  std::vector<Eigen::VectorXd> stalled;  ///< target-centred
 };
 
 /// What a merge changed: the Gaussians (0-based, in the new model) whose subregions involve the
@@ -90,8 +100,23 @@ class StabilityChecker {
   void check_edge(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
                   StabilityResult& result) const;
 
+  /// check_edge, and for a smooth field the trajectories from the band points without local
+  /// progress: (g) holds at a point when f progresses there or its trajectory converges.
+  void check_edge_or_band(const Mixture& model, EdgeVerdicts& edge, int newton_iterations,
+                          const IntegrationSettings& integration, StabilityResult& result) const;
+
   /// Starting points for the edge: the check points nearest to p = delta of `model`.
   EdgeVerdicts edge_seeds(const Mixture& model, int count);
+
+  /// kSmooth: `count` points sampled in the band below D's edge (log delta - w < log p <
+  /// log delta), radially around every Gaussian.
+  EdgeVerdicts band_points(const Mixture& model, int count) const;
+
+  /// (g) on the band (kSmooth), counted in `result.g_local`: f moves along the chain, towards
+  /// the target or into D; the points where it does neither go to `stalled`, and
+  /// verify_band() decides them by their trajectories.
+  void check_band(const Mixture& model, const EdgeVerdicts& band, StabilityResult& result,
+                  BandVerdicts* stalled = nullptr) const;
 
  private:
   CheckSet set_;
@@ -103,6 +128,7 @@ class StabilityChecker {
 
 /// The direction "along the motion" in subregion `region` (0-based) at x: towards the target
 /// in Omega^1, v^K in Omega^K, from mu_x^(k+1) to mu_x^k in between.
-model::PackedState motion_direction(const Mixture& model, int region, const model::PackedState& x);
+model::PackedState motion_direction(const Mixture& model, Subregion region,
+                                    const model::PackedState& x);
 
 }  // namespace bmds::trainer

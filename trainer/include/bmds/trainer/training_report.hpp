@@ -99,6 +99,22 @@ struct RepairReport {
   std::vector<RepairedGaussian> gaussians;
 };
 
+/// One candidate width of the smooth field's band (EXTENSION, docs/interpretation.md).
+struct BandCandidate {
+  double width = 0.0;
+  double lodo_error = 0.0;  ///< leave-one-demo-out velocity error (band_selection.hpp)
+  bool checked = false;     ///< the certificate was tried on this width
+  bool certified = false;
+  ConditionCount g;  ///< (g): band points without progress whose trajectory fails
+  int converged = 0, starts = 0;
+};
+
+/// The band width chosen for the smooth field.
+struct BandReport {
+  double width = 0.0;
+  std::vector<BandCandidate> candidates;  ///< in the order of the parameters' band_widths
+};
+
 struct TrainingReport {
   // The "parameters" object.
   TrainParameters parameters;  ///< as used: b_core and context_keys resolved
@@ -121,6 +137,7 @@ struct TrainingReport {
   ValidationReport validation;
   CertificateReport certificate;
   ConvergenceReport convergence;
+  BandReport band;                      ///< smooth field only
   std::vector<int> dropped_leading;     ///< per demo
   std::vector<int> dropped_stationary;  ///< per demo
   Eigen::VectorXd box_min, box_max;     ///< the demos' box, original coordinates

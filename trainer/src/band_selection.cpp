@@ -1,0 +1,132 @@
+#include "bmds/trainer/band_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/accuracy.hpp"
+#include "bmds/trainer/gaussian_fit.hpp"
+
+namespace bmds::trainer {
+namespace {
+
+Eigen::MatrixXd without_column(const Eigen::MatrixXd& m, Eigen::Index j) {
+  Eigen::MatrixXd out(m.rows(), m.cols() - 1);
+  out.leftCols(j) = m.leftCols(j);
+  out.rightCols(m.cols() - 1 - j) = m.rightCols(m.cols() - 1 - j);
+  return out;
+}
+
+AlignedDemos without_demo(const AlignedDemos& all, int left_out) {
+  AlignedDemos out = all;
+  out.num_demos = all.num_demos - 1;
+  for (size_t t = 0; t < all.pos.size(); ++t) {
+    out.pos[t] = without_column(all.pos[t], left_out);
+    out.vel[t] = without_column(all.vel[t], left_out);
+  }
+  return out;
+}
+
+// The model's structure (its Gaussians' sample ranges) fitted again on `data`.
+Mixture refit(const Mixture& model, const MixtureBuilder& builder, const AlignedDemos& data,
+              const TrainParameters& params, const PreprocessedDemos& demos) {
+  const FitContext ctx{data, params, demos.diag, demos.v_max};
+  std::vector<model::GaussianRecord> gs;
+  for (size_t k = 0; k < model.gaussians.size(); ++k) {
+    const model::GaussianRecord& g = model.gaussians[k];
+    const SampleRange range{g.first_sample - 1, g.last_sample - 1};
+    const double scale = builder.rho_x_scale(range);
+    gs.push_back(k == 0 ? fit_target_gaussian(ctx, range.first, range.second, nullptr, scale)
+                        : fit_gaussian(ctx, range.first, range.second, scale));
+  }
+  set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
+  DensityTable training(training_points(data));
+  return assemble(std::move(gs), params.alpha, training, model.packed.field);
+}
+
+// LASA's velocity error, mean of |v - f| / sqrt(d), over the samples moving at >= min_speed.
+double velocity_error(const Mixture& m, const Eigen::MatrixXd& pos, const Eigen::MatrixXd& vel,
+                      double min_speed) {
+  const model::PackedView view = m.view();
+  double sum = 0.0;
+  long count = 0;
+  for (Eigen::Index t = 0; t < pos.cols(); ++t) {
+    if (vel.col(t).norm() < min_speed) continue;
+    const model::PackedState x = pos.col(t);
+    const auto ev = evaluate_centred(view, x.data());
+    const Eigen::Map<const Eigen::VectorXd> f(ev.velocity.data(), view.dim);
+    sum += (vel.col(t) - f).norm();
+    ++count;
+  }
+  return count > 0 ? sum / static_cast<double>(count) / std::sqrt(static_cast<double>(view.dim))
+                   : 0.0;
+}
+
+}  // namespace
+
+std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& builder,
+                                const PreprocessedDemos& demos, const AlignedDemos& aligned,
+                                const TrainParameters& params, const std::vector<double>& widths) {
+  std::vector<double> errors(widths.size(), 0.0);
+  const int n = aligned.num_demos;
+  for (int j = 0; j < n; ++j) {
+    Mixture fold = refit(model, builder, without_demo(aligned, j), params, demos);
+    const auto& pos = demos.pos[static_cast<size_t>(j)];
+    const auto& vel = demos.vel[static_cast<size_t>(j)];
+    for (size_t w = 0; w < widths.size(); ++w) {
+      fold.packed.field.band_width = widths[w];
+      errors[w] += velocity_error(fold, pos, vel, 0.01 * demos.v_max) / n;
+    }
+  }
+  return errors;
+}
+
+BandReport select_band(Mixture& model, const MixtureBuilder& builder,
+                       const PreprocessedDemos& demos, const AlignedDemos& aligned,
+                       const TrainParameters& params, const StabilityChecker& checker,
+                       const std::vector<Eigen::VectorXd>& starts) {
+  BandReport choice;
+  choice.width = model.packed.field.band_width;
+  const std::vector<double>& widths = params.band_widths;
+  std::vector<double> errors(widths.size(), 0.0);
+  if (aligned.num_demos >= 2) errors = lodo_errors(model, builder, demos, aligned, params, widths);
+  std::vector<size_t> order(widths.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Lowest LODO error first; among equal errors (and with one demo) the wider band.
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return errors[a] != errors[b] ? errors[a] < errors[b] : widths[a] > widths[b];
+  });
+  for (size_t i = 0; i < widths.size(); ++i) {
+    BandCandidate c;
+    c.width = widths[i];
+    c.lodo_error = errors[i];
+    choice.candidates.push_back(c);
+  }
+  for (size_t i : order) {
+    BandCandidate& c = choice.candidates[i];
+    model.packed.field.band_width = c.width;
+    const IntegrationSettings integration = integration_settings(model, demos, params);
+    StabilityResult band;
+    EdgeVerdicts points;
+    points.points.resize(model.packed.dim, params.edge_points);
+    checker.check_edge_or_band(model, points, 0, integration, band);
+    c.checked = true;
+    c.g = band.d2;
+    if (c.g.failed == 0) {
+      const ConvergenceResult convergence = simulate(model, starts, integration);
+      c.converged = convergence.converged;
+      c.starts = convergence.starts;
+      c.certified = convergence.all();
+    }
+    if (c.certified) {
+      choice.width = c.width;
+      break;
+    }
+  }
+  model.packed.field.band_width = choice.width;
+  return choice;
+}
+
+}  // namespace bmds::trainer
