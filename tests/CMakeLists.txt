@@ -5,15 +5,23 @@ include(Catch)
 add_library(bmds_catch_main OBJECT catch_main.cpp)
 target_link_libraries(bmds_catch_main PUBLIC Catch2::Catch2)
 
-# Tests that need the LASA dataset find it here (or in $BMDS_LASA_DIR) and skip clearly
-# when it is absent.
+# Tests that need the LASA dataset find it here (or in $BMDS_LASA_DIR; the rule is
+# evaluation::find_lasa_mat_dir). Without it they print the skip marker, which ctest reports as
+# skipped; where CI is set they fail instead (tests/support/lasa.hpp).
 set(BMDS_TEST_ENV "BMDS_LASA_DIR_DEFAULT=${BMDS_LASA_DIR}")
+set(BMDS_TEST_SKIP_MARKER "BMDS_TEST_SKIPPED")
 
 function(bmds_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE bmds_catch_main ${ARG_LIBS} bmds::warnings)
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "${BMDS_TEST_ENV}" LABELS "${ARG_LABELS}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BMDS_TEST_SKIP_MARKER="${BMDS_TEST_SKIP_MARKER}")
+  set(_properties ENVIRONMENT "${BMDS_TEST_ENV}" SKIP_REGULAR_EXPRESSION "${BMDS_TEST_SKIP_MARKER}")
+  if(ARG_LABELS)
+    list(APPEND _properties LABELS "${ARG_LABELS}")
+  endif()
+  catch_discover_tests(${name} PROPERTIES ${_properties})
 endfunction()
 
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
@@ -22,7 +30,7 @@ bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
-  LIBS bmds::trainer PkgConfig::MATIO)
+  LIBS bmds::trainer bmds::evaluation PkgConfig::MATIO)
 
 # Hostile .mat files: written byte by byte (support/mat5_writer.hpp) and by libmatio.
 find_package(ZLIB REQUIRED)
@@ -35,7 +43,7 @@ target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 bmds_add_test(test_train_repair SOURCES test_train_repair.cpp LIBS bmds::trainer)
 target_include_directories(test_train_repair PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_certificate SOURCES test_train_certificate.cpp LIBS bmds::trainer)
-bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
+bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer bmds::evaluation LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::model)
 
@@ -207,7 +215,6 @@ bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp L
 bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp
   support/allocation_counter.cpp LIBS bmds::firmware_sim)
-target_include_directories(test_can_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Replacing the global operator new/delete on top of malloc/free is what that test is about.
 target_compile_options(test_can_no_alloc PRIVATE -Wno-mismatched-new-delete)
 # The `vcan` test: real SocketCAN on Debian's kernel inside qemu (firmware_sim/vm/), one boot for
@@ -257,11 +264,11 @@ add_test(NAME katana_sim_plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_sim/
 # baseline, code that test_plots_benchmark and the unit tests already run under the sanitizers.
 if(TARGET bmds AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME bmds_benchmark_end_to_end COMMAND ${CMAKE_COMMAND}
-    -DBMDS=$<TARGET_FILE:bmds> -DLASA_DIR=${BMDS_LASA_DIR} "-DSHAPES=Sine;Worm"
+    -DBMDS=$<TARGET_FILE:bmds> "-DSHAPES=Sine;Worm" -DSKIP_MARKER=${BMDS_TEST_SKIP_MARKER}
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/benchmark_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_benchmark_cli.cmake)
   # COST: ctest -j starts the longest tests first (a clean checkout has no timings of its own).
   set_tests_properties(bmds_benchmark_end_to_end PROPERTIES LABELS lasa TIMEOUT 300 COST 80
-                       SKIP_REGULAR_EXPRESSION "LASA dataset not found")
+                       ENVIRONMENT "${BMDS_TEST_ENV}" SKIP_REGULAR_EXPRESSION "${BMDS_TEST_SKIP_MARKER}")
 endif()
 # Formatting: every tracked C/C++ source of ours matches the committed .clang-format.
 find_program(BMDS_CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -18,6 +18,7 @@
 #include "bmds/model/input_error.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
+#include "support/lasa.hpp"
 
 namespace fs = std::filesystem;
 using bmds::model::InputError;
@@ -195,12 +196,6 @@ Fields lasa_fields(const Eigen::MatrixXd& pos, double dt) {
           {"vel", mat_double(vel)},
           {"acc", mat_double(forward_difference(vel, dt))},
           {"dt", mat_scalar(dt)}};
-}
-
-std::string lasa_dir() {
-  if (const char* env = std::getenv("BMDS_LASA_DIR"); env != nullptr && *env != '\0') return env;
-  if (const char* env = std::getenv("BMDS_LASA_DIR_DEFAULT"); env != nullptr) return env;
-  return "";
 }
 
 }  // namespace
@@ -382,21 +377,12 @@ TEST_CASE("load_mat: a truncated file is reported, not half-loaded") {
 }
 
 TEST_CASE("load_demonstrations reads the LASA dataset as it is") {
-  const std::string root = lasa_dir();
-  const fs::path mat_dir = fs::path(root) / "mat";
-  if (root.empty() || !fs::is_directory(mat_dir)) {
-    WARN("LASA dataset not found at '"
-         << mat_dir.string() << "' (set BMDS_LASA_DIR to the folder holding mat/); skipping");
-    return;
-  }
-  int files = 0;
   for (const char* shape :
        {"Angle", "CShape", "GShape", "Sine", "JShape", "Leaf_1", "BendedLine", "Multi_Models_1"}) {
-    const std::string path = (mat_dir / (std::string(shape) + ".mat")).string();
-    if (!fs::exists(path)) continue;
-    INFO(path);
-    ++files;
-    const Demonstrations demos = bmds::trainer::load_demonstrations({path}, LoadOptions{});
+    const auto path = bmds::test::lasa_shape_or_skip(shape);
+    if (!path) return;
+    INFO(*path);
+    const Demonstrations demos = bmds::trainer::load_demonstrations({*path}, LoadOptions{});
     REQUIRE(demos.size() == 7);
     for (const Demonstration& demo : demos) {
       CHECK(demo.pos.rows() == 2);
@@ -414,7 +400,6 @@ TEST_CASE("load_demonstrations reads the LASA dataset as it is") {
             1e-6 * demo.vel.col(10).norm() + 1e-9);
     }
   }
-  CHECK(files >= 1);
 }
 
 // ==== CSV =================================================================================

@@ -11,6 +11,7 @@
 #include "bmds/evaluation/gmr_em.hpp"
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/plots.hpp"
+#include "support/lasa.hpp"
 
 using namespace bmds::evaluation;
 namespace fs = std::filesystem;
@@ -95,13 +96,10 @@ TEST_CASE("plot_shape writes a non-empty PNG and SVG through gnuplot") {
 }
 
 TEST_CASE("benchmark on one LASA shape fills both protocols' tables") {
-  const auto lasa = find_lasa_mat_dir();
-  if (!lasa || !fs::exists(*lasa + "/Line.mat")) {
-    WARN("LASA dataset not found (set BMDS_LASA_DIR): test not run");
-    return;
-  }
+  const auto line = bmds::test::lasa_shape_or_skip("Line");
+  if (!line) return;
   BenchmarkOptions o;
-  o.lasa_dir = *lasa;
+  o.lasa_dir = fs::path(*line).parent_path().string();
   o.shapes = {"Line"};
   o.methods = {"GMR-EM", "DMP"};
   o.default_k = 3;

@@ -3,9 +3,9 @@
 // 16 x 16 grid over the demos' box enlarged by 50% converge (integrated here, independently of
 // the trainer's own check). Multi_Models shapes are refused with their pattern groups, and each
 // group trains. GShape with demos 1-4, whose initial model fails (c), trains after the repair
-// of the initial model and is refused without it. Skips, saying so, where the dataset is absent.
+// of the initial model and is refused without it. Skipped where the dataset is absent (failed
+// under CI: tests/support/lasa.hpp).
 #include <catch2/catch.hpp>
-#include <filesystem>
 
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "bmds/trainer/train.hpp"
@@ -17,14 +17,9 @@ using namespace bmds::trainer;
 namespace {
 
 bool load_shape(const std::string& shape, Demonstrations& demos) {
-  const std::string dir = bmds::test::lasa_mat_dir();
-  const std::string path = dir + "/" + shape + ".mat";
-  if (dir.empty() || !std::filesystem::exists(path)) {
-    WARN("LASA shape " << shape
-                       << " not found (set BMDS_LASA_DIR to the folder holding mat/); skipping");
-    return false;
-  }
-  demos = load_demonstrations({path}, LoadOptions{});
+  const auto path = bmds::test::lasa_shape_or_skip(shape);
+  if (!path) return false;
+  demos = load_demonstrations({*path}, LoadOptions{});
   return true;
 }
 
@@ -92,7 +87,7 @@ BMDS_LASA_SHAPE(Zshape)
 TEST_CASE("LASA Multi_Models: refused with their pattern groups, and each group trains", "[lasa]") {
   for (const char* shape : {"Multi_Models_1", "Multi_Models_2"}) {
     Demonstrations demos;
-    if (!load_shape(shape, demos)) continue;
+    if (!load_shape(shape, demos)) return;
     INFO(shape);
     CHECK_THROWS_WITH(train(demos, TrainParameters{}), Catch::Contains("different patterns"));
   }

@@ -1,11 +1,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <filesystem>
 
 #include "bmds/evaluation/bm_model.hpp"
 #include "bmds/evaluation/gmr_em.hpp"
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/verifier.hpp"
+#include "support/lasa.hpp"
 
 using namespace bmds::evaluation;
 
@@ -120,12 +120,9 @@ TEST_CASE("verifier flags divergence") {
 }
 
 TEST_CASE("verifier flags GMR-EM on a curved LASA shape") {
-  const auto dir = find_lasa_mat_dir();
-  if (!dir || !std::filesystem::exists(*dir + "/Sshape.mat")) {
-    WARN("LASA dataset not found (set BMDS_LASA_DIR): test not run");
-    return;
-  }
-  const auto demos = subsample(read_lasa_mat(*dir + "/Sshape.mat"), 4);
+  const auto sshape = bmds::test::lasa_shape_or_skip("Sshape");
+  if (!sshape) return;
+  const auto demos = subsample(read_lasa_mat(*sshape), 4);
   GmrEmOptions g;
   g.num_gaussians = 6;
   g.seed = 1;

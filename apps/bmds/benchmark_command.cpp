@@ -28,13 +28,13 @@ struct BenchmarkArgs {
 };
 
 int run_benchmark(const BenchmarkArgs& args) {
-  std::string dir = args.lasa_dir;
-  if (std::filesystem::is_directory(std::filesystem::path(dir) / "mat")) dir += "/mat";
-  if (!std::filesystem::is_directory(dir)) {
-    throw model::InputError(args.lasa_dir, 0, "--lasa", "not a folder");
+  const auto dir = evaluation::find_lasa_mat_dir(args.lasa_dir);
+  if (!dir) {
+    throw model::InputError(args.lasa_dir.empty() ? "$BMDS_LASA_DIR" : args.lasa_dir, 0, "--lasa",
+                            "LASA dataset not found (give --lasa or set BMDS_LASA_DIR)");
   }
   evaluation::BenchmarkOptions o;
-  o.lasa_dir = dir;
+  o.lasa_dir = *dir;
   o.shapes = args.shapes;
   o.out_dir = args.out_dir;
   o.methods = args.methods;
@@ -69,8 +69,8 @@ void add_benchmark_command(CLI::App& app, Commands& commands) {
       "Table I on LASA: BM, GMR-EM, LWPR and DMP on every shape; paper protocol (all demos, "
       "e_bar, size, stability) and train/test protocol (demos 1-4 / 5-7: RMSE, e_dot, DTWD). "
       "Writes benchmark.md, benchmark.csv and plots/ into the output folder.");
-  cmd->add_option("--lasa", args->lasa_dir, "LASA folder (the mat/ folder or its parent)")
-      ->required();
+  cmd->add_option("--lasa", args->lasa_dir,
+                  "LASA folder (the mat/ folder or its parent; default: $BMDS_LASA_DIR)");
   cmd->add_option("-o,--out", args->out_dir, "output folder")->capture_default_str();
   cmd->add_option("--shapes", args->shapes, "only these shapes (file stems)");
   cmd->add_option("--methods", args->methods, "methods to run")->capture_default_str();

@@ -52,16 +52,14 @@ int run_verify(const VerifyArgs& args) {
   const evaluation::BmModel model(file);
   trainer::Demonstrations demos;
   if (!args.lasa_shape.empty()) {
-    std::string dir = args.lasa_dir;
-    if (dir.empty()) {
-      const auto found = evaluation::find_lasa_mat_dir();
-      if (!found)
-        throw model::InputError("--lasa-shape", 0, "",
-                                "LASA folder not found: give --lasa-dir or set BMDS_LASA_DIR");
-      dir = *found;
+    const auto dir = evaluation::find_lasa_mat_dir(args.lasa_dir);
+    if (!dir) {
+      throw model::InputError(args.lasa_dir.empty() ? "$BMDS_LASA_DIR" : args.lasa_dir, 0,
+                              "--lasa-dir",
+                              "LASA dataset not found (give --lasa-dir or set BMDS_LASA_DIR)");
     }
     demos = evaluation::read_lasa_mat(
-        (std::filesystem::path(dir) / (args.lasa_shape + ".mat")).string());
+        (std::filesystem::path(*dir) / (args.lasa_shape + ".mat")).string());
   }
   if (!args.demos.empty()) {  // .mat or .csv, as `bmds train` reads them
     const auto more = trainer::load_demonstrations(args.demos, trainer::LoadOptions{});
@@ -111,7 +109,8 @@ void add_verify_command(CLI::App& app, Commands& commands) {
   cmd->add_option("model", args->model, "model file (bmds-model JSON)")->required();
   cmd->add_option("--demos", args->demos, "demonstration files (.mat, .csv) giving the box");
   cmd->add_option("--lasa-shape", args->lasa_shape, "LASA shape name giving the box (e.g. GShape)");
-  cmd->add_option("--lasa-dir", args->lasa_dir, "LASA mat/ folder (default: $BMDS_LASA_DIR)");
+  cmd->add_option("--lasa-dir", args->lasa_dir,
+                  "LASA folder (the mat/ folder or its parent; default: $BMDS_LASA_DIR)");
   cmd->add_option("--enlarge", args->enlarge, "box growth, fraction of its size")
       ->check(finite_in(0.0, 10.0))
       ->capture_default_str();

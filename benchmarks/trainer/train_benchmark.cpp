@@ -5,8 +5,8 @@
 //   bmds_train_benchmark [LASA_MAT_DIR] [--restarts R] [--samples T] [--seed S] [--b-core C]
 //                        [--no-retry-changed] [--only Shape1,Shape2]
 //
-// The folder defaults to $BMDS_LASA_DIR/mat, else ../shared/lasa/mat. Shapes that hold several
-// patterns (Multi_Models_*) are reported as refused.
+// The folder (the mat/ folder or its parent) defaults to $BMDS_LASA_DIR. Shapes that hold
+// several patterns (Multi_Models_*) are reported as refused.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bmds/evaluation/lasa.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "bmds/trainer/train.hpp"
 
@@ -46,14 +47,14 @@ int main(int argc, char** argv) {
       dir = arg;
     }
   }
-  if (dir.empty()) {
-    const char* env = std::getenv("BMDS_LASA_DIR");
-    dir = env != nullptr ? std::string(env) + "/mat" : std::string("../shared/lasa/mat");
-  }
-  if (!fs::is_directory(dir)) {
-    std::fprintf(stderr, "LASA folder %s not found (give it as the first argument)\n", dir.c_str());
+  const auto found = bmds::evaluation::find_lasa_mat_dir(dir);
+  if (!found) {
+    std::fprintf(stderr,
+                 "LASA dataset not found (give it as the first argument or set "
+                 "BMDS_LASA_DIR)\n");
     return 2;
   }
+  dir = *found;
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".mat") files.push_back(entry.path());

@@ -19,6 +19,7 @@
 #include "bmds/evaluation/metrics.hpp"
 #include "bmds/evaluation/plots.hpp"
 #include "bmds/evaluation/verifier.hpp"
+#include "bmds/model/input_error.hpp"
 
 namespace bmds::evaluation {
 namespace {
@@ -169,6 +170,12 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
   BenchmarkResult result;
   std::vector<std::string> shapes = o.shapes.empty() ? list_lasa_shapes(o.lasa_dir) : o.shapes;
   if (shapes.empty()) throw std::runtime_error(o.lasa_dir + ": no .mat files");
+  for (const std::string& shape : shapes) {  // before any work: a typo must not cost a run
+    const auto path = std::filesystem::path(o.lasa_dir) / (shape + ".mat");
+    if (!std::filesystem::is_regular_file(path)) {
+      throw model::InputError(path.string(), 0, "--shapes", "LASA shape not found");
+    }
+  }
   std::vector<std::string> plotted;
   for (const std::string& shape : shapes) {
     const auto shape_start = Clock::now();

@@ -10,15 +10,26 @@
 namespace bmds::evaluation {
 namespace fs = std::filesystem;
 
-std::optional<std::string> find_lasa_mat_dir() {
+std::optional<std::string> find_lasa_mat_dir(const std::string& given) {
+  std::string named = given;
   for (const char* var : {"BMDS_LASA_DIR", "BMDS_LASA_DIR_DEFAULT"}) {
+    if (!named.empty()) break;
     const char* value = std::getenv(var);
-    if (value == nullptr || *value == '\0') continue;
-    const fs::path root(value);
-    if (fs::is_directory(root / "mat")) return (root / "mat").string();
-    if (fs::is_directory(root)) return root.string();
+    if (value != nullptr) named = value;
   }
+  if (named.empty()) return std::nullopt;
+  const fs::path root(named);
+  if (fs::is_directory(root / "mat")) return (root / "mat").string();
+  if (fs::is_directory(root)) return root.string();
   return std::nullopt;
+}
+
+std::optional<std::string> find_lasa_shape(const std::string& shape, const std::string& given) {
+  const auto dir = find_lasa_mat_dir(given);
+  if (!dir) return std::nullopt;
+  const fs::path file = fs::path(*dir) / (shape + ".mat");
+  if (!fs::is_regular_file(file)) return std::nullopt;
+  return file.string();
 }
 
 std::vector<std::string> list_lasa_shapes(const std::string& dir) {

@@ -1,31 +1,19 @@
 # Runs `bmds benchmark` end to end on a few LASA shapes, as a user would, and checks what it
-# writes. Variables: BMDS, LASA_DIR (the dataset folder or its mat/ folder; $BMDS_LASA_DIR wins),
-# SHAPES (a ;-list of file stems), WORK (a scratch folder).
-# Prints "LASA dataset not found" and returns when the dataset is absent (the test's
-# SKIP_REGULAR_EXPRESSION turns that into a skip).
+# writes. Variables: BMDS, SHAPES (a ;-list of file stems), WORK (a scratch folder), SKIP_MARKER.
+# `bmds` finds the dataset itself ($BMDS_LASA_DIR, else $BMDS_LASA_DIR_DEFAULT: the one rule of
+# evaluation::find_lasa_mat_dir). When it reports the dataset or a shape missing, the test is
+# skipped (SKIP_MARKER, the test's SKIP_REGULAR_EXPRESSION), or fails where CI is set.
 cmake_minimum_required(VERSION 3.25)
-if(DEFINED ENV{BMDS_LASA_DIR} AND NOT "$ENV{BMDS_LASA_DIR}" STREQUAL "")
-  set(LASA_DIR "$ENV{BMDS_LASA_DIR}")
-endif()
-if(IS_DIRECTORY "${LASA_DIR}/mat")
-  set(LASA_DIR "${LASA_DIR}/mat")
-endif()
-foreach(shape IN LISTS SHAPES)
-  if(NOT EXISTS "${LASA_DIR}/${shape}.mat")
-    message("LASA dataset not found (${LASA_DIR}/${shape}.mat; set BMDS_LASA_DIR): test skipped")
-    return()
-  endif()
-endforeach()
-
-# The chosen shapes only: symbolic links, never a copy of the data (its license).
 file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}/lasa")
-foreach(shape IN LISTS SHAPES)
-  file(CREATE_LINK "${LASA_DIR}/${shape}.mat" "${WORK}/lasa/${shape}.mat" SYMBOLIC)
-endforeach()
-
-execute_process(COMMAND ${BMDS} benchmark --lasa "${WORK}/lasa" -o "${WORK}/out"
+execute_process(COMMAND ${BMDS} benchmark --shapes ${SHAPES} -o "${WORK}/out"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 2 AND err MATCHES "LASA (dataset|shape) not found")
+  if(NOT "$ENV{CI}" STREQUAL "")
+    message(FATAL_ERROR "CI is set and the LASA data is missing:\n${err}")
+  endif()
+  message("${SKIP_MARKER}: ${err}")
+  return()
+endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "bmds benchmark failed (${rc}):\n${out}\n${err}")
 endif()

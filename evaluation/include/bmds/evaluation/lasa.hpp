@@ -10,9 +10,17 @@
 
 namespace bmds::evaluation {
 
-/// The folder of .mat files: $BMDS_LASA_DIR or $BMDS_LASA_DIR_DEFAULT (each either the mat/
-/// folder itself or its parent); nullopt when neither names an existing folder.
-std::optional<std::string> find_lasa_mat_dir();
+/// The folder of LASA .mat files, the one rule every program and test uses: the first of
+/// `given` (a command-line option), $BMDS_LASA_DIR and $BMDS_LASA_DIR_DEFAULT (ctest sets it to
+/// the configured default, ../shared/lasa next to the checkout) that is not empty names the
+/// dataset, as its mat/ folder or the folder that holds mat/. nullopt when that folder does not
+/// exist; later candidates are not tried (a wrong path is an error, not a reason to look
+/// elsewhere).
+std::optional<std::string> find_lasa_mat_dir(const std::string& given = "");
+
+/// The .mat file of `shape` (a file stem such as "Angle") in the dataset that
+/// find_lasa_mat_dir(given) names; nullopt when the folder or the file does not exist.
+std::optional<std::string> find_lasa_shape(const std::string& shape, const std::string& given = "");
 
 /// Shape names (file stems) of the .mat files in `dir`, sorted.
 std::vector<std::string> list_lasa_shapes(const std::string& dir);
