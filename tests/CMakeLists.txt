@@ -248,10 +248,17 @@ if(TARGET bmds)
     COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 32)
   set_tests_properties(bmds_verify_flags_spurious_attractor PROPERTIES
     PASS_REGULAR_EXPRESSION "FAIL spurious attractor at \\(-4\\.99")
-  # ... and says so in its exit code (1; WILL_FAIL: any non-zero status passes).
-  add_test(NAME bmds_verify_exits_nonzero_on_failure
-    COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 0)
-  set_tests_properties(bmds_verify_exits_nonzero_on_failure PROPERTIES WILL_FAIL TRUE)
+  # ... and says so in its exit code: exactly 1 (2 is bad input or usage).
+  set(_exit ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+  set(_spurious ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json)
+  add_test(NAME bmds_verify_exits_1_on_failure COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bmds>
+    "-DARGS=verify|${_spurious}|--fine-grid|0|--random|0" -DEXPECTED_CODE=1 -P ${_exit})
+  # Control: a usage error (exit 2) must not pass for that exit code 1.
+  add_test(NAME bmds_verify_exit_check_refuses_usage_error COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:bmds> "-DARGS=verify|${_spurious}|--no-such-option" -DEXPECTED_CODE=1
+    -P ${_exit})
+  set_tests_properties(bmds_verify_exit_check_refuses_usage_error PROPERTIES
+    PASS_REGULAR_EXPRESSION "exit code 2, expected 1")
 endif()
 bmds_add_test(test_lwpr_dmp SOURCES test_lwpr_dmp.cpp LIBS bmds::evaluation)
 bmds_add_test(test_plots_benchmark SOURCES test_plots_benchmark.cpp LIBS bmds::evaluation)
