@@ -1,7 +1,15 @@
 // End to end on the bundled example: BM training ends with every condition satisfied, the
 // trajectories converge (checked independently of the trainer), and the result is reproducible.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <utility>
 
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
@@ -12,12 +20,23 @@
 
 using namespace bmds::model;
 using namespace bmds::trainer;
+namespace fs = std::filesystem;
 
 namespace {
 
 const TrainingResult& trained_example() {
   static const TrainingResult result = train(make_example_demonstrations(1), TrainParameters{});
   return result;
+}
+
+// The bounding box of the example's demonstrations.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> example_box() {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  for (const Demonstration& d : make_example_demonstrations(1)) {
+    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
+  }
+  return {lo, hi};
 }
 
 }  // namespace
@@ -65,24 +84,17 @@ TEST_CASE("trajectories of the trained example converge from a 16x16 grid and th
   CHECK(roll.starts == 256 + static_cast<int>(demos.size()));
 }
 
-TEST_CASE(
-    "the trained example's field: f(target) = 0 exactly, weights sum to 1, (b) holds in D's core") {
+TEST_CASE("the trained example's field: f(target) = 0 exactly and (b) holds in D's core") {
   const ModelFile& m = trained_example().model;
   const PackedModel packed = pack_model(m.target, m.gaussians, m.delta);
   const PackedView view = packed.view();
   const auto at_target = bmds::evaluate(view, PackedState(m.target));
   CHECK(at_target.velocity.isZero(0.0));
   CHECK(at_target.status == bmds::Status::kOk);
-  // Pair weights sum to 1: a pair of identical affine systems reproduces that system.
   const std::uint64_t seed = 20261212;
   INFO("seed " << seed);
   Random rng(seed);
-  const Demonstrations demos = make_example_demonstrations(1);
-  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
-  for (const Demonstration& d : demos) {
-    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
-    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
-  }
+  const auto [lo, hi] = example_box();
   int checked = 0;
   for (int n = 0; n < 20000; ++n) {
     PackedState x(2);
@@ -115,20 +127,66 @@ TEST_CASE(
   CHECK(checked > 1000);
 }
 
+TEST_CASE("the trained example's pair weights sum to 1: equal linear systems are reproduced") {
+  // The trained Gaussians (so the trained densities, regions and D) with one linear system A x
+  // (x = xi - xi*) for every k, A^1 of the model: in Omega^k (k < K) Eq. 10 gives
+  // (w_k + w_k+1) A x, so any departure of the pair weights' sum from 1 shows in f. The error
+  // budget: the weights (1 + e, 1/(1 + e), e/(1 + e): 3 roundings), the two products and their
+  // sum, 6 u |A x| to first order (u = 2^-53; the two terms are the same bits), plus
+  // 2 gamma_2 sum_j |a_ij x_j| in case the evaluator sums A x in another order than this test.
+  // Omega^K and the fallback outside D are A x itself and must meet the same bound.
+  ModelFile m = trained_example().model;
+  const Eigen::MatrixXd a = m.gaussians[0].A;
+  for (GaussianRecord& g : m.gaussians) {
+    g.A = a;
+    g.B.setZero();
+  }
+  const PackedModel packed = pack_model(m.target, m.gaussians, m.delta);
+  const PackedView view = packed.view();
+  const std::uint64_t seed = 20261213;
+  INFO("seed " << seed);
+  Random rng(seed);
+  const auto [lo, hi] = example_box();
+  const double u = std::numeric_limits<double>::epsilon() / 2;
+  int blended = 0;
+  for (int n = 0; n < 20000; ++n) {
+    PackedState xi(2);
+    xi << rng.uniform(lo[0], hi[0]), rng.uniform(lo[1], hi[1]);
+    const auto ev = bmds::evaluate(view, xi);
+    REQUIRE(ev.status == bmds::Status::kOk);
+    if (ev.in_domain && ev.region < static_cast<int>(m.gaussians.size())) ++blended;
+    for (int i = 0; i < 2; ++i) {
+      double want = 0.0, magnitude = 0.0;
+      for (int j = 0; j < 2; ++j) {
+        want += a(i, j) * (xi[j] - m.target[j]);
+        magnitude += std::abs(a(i, j) * (xi[j] - m.target[j]));
+      }
+      INFO("xi = " << xi.transpose() << ", region " << ev.region);
+      CHECK(std::abs(ev.velocity[i] - want) <= 6 * u * std::abs(want) + 4.001 * u * magnitude);
+    }
+  }
+  CHECK(blended > 5000);
+}
+
 TEST_CASE("training is reproducible: same seed and input give a byte-identical model file") {
   TrainParameters p;
   p.restarts = 1;
-  const TrainingResult a = train(make_example_demonstrations(3), p);
-  const TrainingResult b = train(make_example_demonstrations(3), p);
-  ModelFile fa = a.model, fb = b.model;
-  CHECK(nlohmann::json(fa.report).dump() == nlohmann::json(fb.report).dump());
-  for (size_t k = 0; k < fa.gaussians.size(); ++k) {
-    CHECK(fa.gaussians[k].sigma == fb.gaussians[k].sigma);
-    CHECK(fa.gaussians[k].mu == fb.gaussians[k].mu);
-  }
+  const fs::path dir = fs::temp_directory_path() / ("bmds_repro_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto model_bytes = [&](const TrainParameters& params, const std::string& name) {
+    const std::string path = (dir / name).string();
+    write_model_file(path, train(make_example_demonstrations(3), params).model);
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string a = model_bytes(p, "a.json");
+  const std::string b = model_bytes(p, "b.json");
   p.seed = 2;
-  const TrainingResult c = train(make_example_demonstrations(3), p);
-  CHECK(nlohmann::json(c.model.parameters).dump() != nlohmann::json(fa.parameters).dump());
+  const std::string c = model_bytes(p, "c.json");
+  fs::remove_all(dir);
+  REQUIRE(a.size() > 1000);
+  CHECK(a == b);
+  CHECK(a != c);  // control: the comparison sees another seed's file
 }
 
 TEST_CASE("a user e_max below the initial error stops training with the initial value") {
