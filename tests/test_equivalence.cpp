@@ -1,8 +1,14 @@
 // The generated headers' fixed-size instantiation, the trainer's dynamic-size instantiation
-// (PackedModel view) and the dense oracle agree on 10^5 sampled states per model.
+// (PackedModel view) and the dense oracle agree on 10^5 sampled states per model: bitwise
+// where the arithmetic is the same (double header and trainer view), otherwise within the
+// rounding bounds of tests/support/rounding_bounds.hpp, derived from the two implementations'
+// operation counts. Controls: small errors injected into a header's data must be caught: A^k off
+// by 1e-13 in double (the earlier relative tolerance of 1e-12 let that pass), by 1e-5 in float,
+// a log-normalizer off by 1e-10, log(delta K) off by 1e-3.
 #include <catch2/catch.hpp>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "bmds/model/packed_model.hpp"
 #include "chain_d2_k8_double.hpp"
@@ -13,40 +19,31 @@
 #include "example_trained_float.hpp"
 #include "random_d3_k6_double.hpp"
 #include "support/dense_oracle.hpp"
+#include "support/rounding_bounds.hpp"
 #include "support/state_samples.hpp"
 
 namespace {
 
 constexpr int kStates = 100000;
 
-struct Tolerances {
-  double velocity_rel;  ///< |diff| <= this * max(|f|, term scale)
-  double band;          ///< boundary band for region / D disagreements (see below)
+struct Comparison {
+  int bit_mismatches = 0;         ///< double header vs trainer view: must be 0
+  int rounded_disagreements = 0;  ///< region or D differ where rounding explains it
+  int unexplained_disagreements = 0;
+  int velocity_failures = 0;  ///< same region and D, |f - f_oracle| beyond the rounding bound
+  double worst_ratio = 0;     ///< max |f - f_oracle| / bound over the agreeing states
 };
 
-// The boundary band: a region or D disagreement is allowed only where a perturbation of
-// relative size `band` of the deciding quantity flips the decision: |log N_j - log N_i| <=
-// band (1 + |log N_j|) for the nearest pair, |log p - log delta| <= band (1 + |log delta|),
-// or |v^j . (xi - mu^j)| <= band (|xi| + |mu^j|). These sets have measure zero as band -> 0.
-bool in_band(const bmds::test::OracleResult& o, double log_delta, double band) {
-  return std::abs(o.nearest_gap) <= band * (1 + std::abs(log_delta) + 50) ||
-         std::abs(o.domain_gap) <= band * (1 + std::abs(log_delta)) ||
-         std::abs(o.plane_gap) <= band;
-}
-
 template <typename View>
-void check_model(const View& generated, const std::string& file, const Tolerances& tol,
-                 std::uint64_t seed) {
+Comparison compare(const View& generated, const std::string& file, std::uint64_t seed) {
   using Scalar = typename View::Scalar;
   constexpr bool is_double = std::is_same_v<Scalar, double>;
   const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
   const auto packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
   const auto trainer_view = packed.view();
-  INFO(file << (is_double ? " (double)" : " (float)") << ", seed " << seed);
+  const bmds::test::RoundingBounds rounding(model, std::numeric_limits<Scalar>::epsilon() / 2);
   const auto states = bmds::test::sample_states(model, kStates, seed, is_double ? 1e150 : 1e30);
-  const double log_delta = std::log(model.delta);
-  int band_disagreements = 0, trainer_band_disagreements = 0, bit_mismatches = 0;
-  double worst_rel = 0;
+  Comparison c;
   for (const auto& state : states) {
     bmds::StateVector<Scalar, View::Dim> xi;
     for (int i = 0; i < model.dim; ++i) xi[i] = static_cast<Scalar>(state[i]);
@@ -57,61 +54,126 @@ void check_model(const View& generated, const std::string& file, const Tolerance
     const auto oracle = bmds::test::oracle_evaluate(model, xi_d);
     REQUIRE(gen.status == bmds::Status::kOk);
     REQUIRE(ref.status == bmds::Status::kOk);
-    if constexpr (is_double) {
-      // Same template, same operation order: the two instantiations give the same bits.
-      if (std::memcmp(gen.velocity.data(), ref.velocity.data(), sizeof(double) * model.dim) != 0 ||
-          gen.region != ref.region || gen.in_domain != ref.in_domain) {
-        ++bit_mismatches;
-      }
-    } else if (gen.region != ref.region || gen.in_domain != ref.in_domain) {
-      CHECK(in_band(oracle, log_delta, tol.band));
-      ++trainer_band_disagreements;
-      continue;
+    if (is_double &&
+        (std::memcmp(gen.velocity.data(), ref.velocity.data(), sizeof(Scalar) * model.dim) != 0 ||
+         gen.region != ref.region || gen.in_domain != ref.in_domain)) {
+      ++c.bit_mismatches;  // same template, same operation order: must be the same bits
     }
+    const auto bounds = rounding.at(xi_d, oracle);
     if (gen.region != oracle.region || gen.in_domain != oracle.in_domain) {
-      INFO("state " << xi_d.transpose() << " regions " << gen.region << " vs " << oracle.region
-                    << ", gaps " << oracle.nearest_gap << " " << oracle.domain_gap << " "
-                    << oracle.plane_gap);
-      CHECK(in_band(oracle, log_delta, tol.band));
-      ++band_disagreements;
+      if (bmds::test::within_rounding(oracle, bounds)) {
+        ++c.rounded_disagreements;
+      } else {
+        ++c.unexplained_disagreements;
+        UNSCOPED_INFO("state " << xi_d.transpose() << ": region " << gen.region << " vs "
+                               << oracle.region << ", gaps " << oracle.nearest_gap << " "
+                               << oracle.domain_gap << " " << oracle.plane_value);
+      }
       continue;
     }
-    double diff = 0;
     for (int i = 0; i < model.dim; ++i) {
-      diff = std::max(diff, std::abs(static_cast<double>(gen.velocity[i]) - oracle.velocity[i]));
-    }
-    const double scale = std::max(oracle.velocity.cwiseAbs().maxCoeff(), oracle.term_scale);
-    const double rel = scale > 0 ? diff / scale : diff;
-    worst_rel = std::max(worst_rel, rel);
-    if (!(rel <= tol.velocity_rel)) {
-      INFO("state " << xi_d.transpose() << " region " << gen.region << " rel " << rel);
-      CHECK(rel <= tol.velocity_rel);
+      const double diff = std::abs(static_cast<double>(gen.velocity[i]) - oracle.velocity[i]);
+      const double ratio = diff == 0 ? 0 : diff / bounds.velocity[i];
+      c.worst_ratio = std::max(c.worst_ratio, ratio);
+      if (!(ratio <= 1)) {
+        if (c.velocity_failures == 0) {
+          UNSCOPED_INFO("state " << xi_d.transpose() << " region " << gen.region << ": |f_" << i
+                                 << " - oracle| = " << diff << " > bound " << bounds.velocity[i]);
+        }
+        ++c.velocity_failures;
+      }
     }
   }
-  CHECK(bit_mismatches == 0);
-  // Boundary disagreements must stay rare: the band is thin.
-  CHECK(band_disagreements <= kStates / 1000);
-  CHECK(trainer_band_disagreements <= kStates / 1000);
-  WARN(file << ": worst relative velocity difference to the oracle " << worst_rel << ", "
-            << band_disagreements << " band disagreements with the oracle, "
-            << trainer_band_disagreements << " with the trainer");
+  return c;
 }
+
+template <typename View>
+void check_agrees(const View& generated, const std::string& file, std::uint64_t seed) {
+  INFO(file << (std::is_same_v<typename View::Scalar, double> ? " (double)" : " (float)")
+            << ", seed " << seed);
+  const Comparison c = compare(generated, file, seed);
+  CHECK(c.bit_mismatches == 0);
+  CHECK(c.unexplained_disagreements == 0);
+  CHECK(c.velocity_failures == 0);
+  // Rounding decides few states: the bands around the boundaries are thin.
+  CHECK(c.rounded_disagreements <= kStates / 1000);
+  WARN(file << ": worst |f - f_oracle| / rounding bound " << c.worst_ratio << ", "
+            << c.rounded_disagreements << " region or D disagreements within rounding");
+}
+
+/// A generated view's data copied into arrays this test owns, to inject errors into.
+template <typename View>
+struct Copy {
+  using Scalar = typename View::Scalar;
+  std::vector<Scalar> target, mu_x, inv_chol, log_norm, a, b, normal;
+  Scalar log_delta_k;
+  explicit Copy(const View& m) : log_delta_k(m.log_delta_k) {
+    const int d = View::Dim, k = m.num_gaussians;
+    target.assign(m.target, m.target + d);
+    mu_x.assign(m.mu_x, m.mu_x + k * d);
+    inv_chol.assign(m.inv_chol, m.inv_chol + k * d * d);
+    log_norm.assign(m.log_norm, m.log_norm + k);
+    a.assign(m.A, m.A + k * d * d);
+    b.assign(m.B, m.B + k * d);
+    normal.assign(m.normal, m.normal + k * d);
+  }
+  View view() const {
+    return View{View::Dim,       static_cast<int>(log_norm.size()),
+                target.data(),   mu_x.data(),
+                inv_chol.data(), log_norm.data(),
+                a.data(),        b.data(),
+                normal.data(),   log_delta_k};
+  }
+};
 
 }  // namespace
 
 TEST_CASE("generated double headers agree with the trainer's view (bitwise) and the oracle") {
-  const Tolerances tol{1e-12, 1e-12};
-  check_model(chain2::kModel, "chain_d2_k8.json", tol, 101);
-  check_model(chain6::kModel, "chain_d6_k15.json", tol, 102);
-  check_model(random3::kModel, "random_d3_k6.json", tol, 103);
-  check_model(example::kModel, "example_trained.json", tol, 104);  // trained by bmds train
+  check_agrees(chain2::kModel, "chain_d2_k8.json", 101);
+  check_agrees(chain6::kModel, "chain_d6_k15.json", 102);
+  check_agrees(random3::kModel, "random_d3_k6.json", 103);
+  check_agrees(example::kModel, "example_trained.json", 104);  // trained by bmds train
 }
 
 TEST_CASE("generated float headers agree with the trainer's double view and the oracle") {
-  const Tolerances tol{1e-5, 1e-5};
-  check_model(chain2f::kModel, "chain_d2_k8.json", tol, 201);
-  check_model(chain6f::kModel, "chain_d6_k15.json", tol, 202);
-  check_model(examplef::kModel, "example_trained.json", tol, 203);
+  check_agrees(chain2f::kModel, "chain_d2_k8.json", 201);
+  check_agrees(chain6f::kModel, "chain_d6_k15.json", 202);
+  check_agrees(examplef::kModel, "example_trained.json", 203);
+}
+
+TEST_CASE("controls: small errors injected into a header's data are caught") {
+  const auto report = [](const char* what, const Comparison& c) {
+    WARN(what << ": " << c.velocity_failures << " velocity components beyond the bound, "
+              << c.unexplained_disagreements << " unexplained region or D disagreements");
+  };
+  SECTION("A^k off by 1e-13 (double)") {
+    Copy<chain6::View> copy(chain6::kModel);
+    for (double& a : copy.a) a *= 1 + 1e-13;
+    const Comparison c = compare(copy.view(), "chain_d6_k15.json", 102);
+    report("A x (1 + 1e-13)", c);
+    CHECK(c.velocity_failures > kStates / 10);
+  }
+  SECTION("one log-normalizer off by 1e-10 (double)") {
+    Copy<chain6::View> copy(chain6::kModel);
+    copy.log_norm[7] += 1e-10;
+    const Comparison c = compare(copy.view(), "chain_d6_k15.json", 102);
+    report("log_norm[7] + 1e-10", c);
+    CHECK(c.velocity_failures > 100);
+  }
+  SECTION("D's threshold off by 1e-3 (double)") {
+    Copy<chain2::View> copy(chain2::kModel);
+    copy.log_delta_k += 1e-3;
+    const Comparison c = compare(copy.view(), "chain_d2_k8.json", 101);
+    report("log(delta K) + 1e-3", c);
+    CHECK(c.unexplained_disagreements > 0);
+  }
+  SECTION("A^k off by 1e-5 (float)") {
+    Copy<chain6f::View> copy(chain6f::kModel);
+    for (float& a : copy.a) a *= 1 + 1e-5f;
+    const Comparison c = compare(copy.view(), "chain_d6_k15.json", 202);
+    report("A x (1 + 1e-5), float", c);
+    CHECK(c.velocity_failures > kStates / 10);
+  }
 }
 
 TEST_CASE("the boundary band is where ties are decided by rule: lowest k, plane side <= 0") {

@@ -15,6 +15,7 @@
 #include "example_trained_double.hpp"
 #include "example_trained_float.hpp"
 #include "support/dense_oracle.hpp"
+#include "support/rounding_bounds.hpp"
 #include "support/state_samples.hpp"
 
 TEMPLATE_TEST_CASE("f(target) = 0 exactly, in Omega^1 and D", "", double, float) {
@@ -43,7 +44,11 @@ TEMPLATE_TEST_CASE("f(target) = 0 exactly, in Omega^1 and D", "", double, float)
 
 TEST_CASE("the weights sum to 1: with every A^k = 0 and B^k = c, f = c to rounding") {
   // Same K Gaussians as chain6, affine parts replaced: Eq. 10's pair blend and Eq. 7's blend
-  // over all K must both reproduce the constant.
+  // over all K must both reproduce the constant. The error budgets (u = 2^-53): the pair's
+  // weights 1/(1 + e) and e/(1 + e) sum to 1 within 3 u (1 + e, the division, the product),
+  // the blend w_lo c + w_hi c adds 2 u: 5 u |c|. Eq. 7: the K weights e_k / sum share the
+  // rounded sum, so they sum to 1 within (K - 1) u (the sum) + u (the divisions), and the K
+  // products and K additions of f add 2 K u: (3 K + 1) u |c|.
   const auto& m = chain6::kModel;
   static double zero_a[chain6::kNumGaussians * 36] = {};
   static double const_b[chain6::kNumGaussians * 6];
@@ -54,6 +59,7 @@ TEST_CASE("the weights sum to 1: with every A^k = 0 and B^k = c, f = c to roundi
   const std::uint64_t seed = 31;
   INFO("seed " << seed);
   std::mt19937_64 rng(seed);
+  const double u = std::numeric_limits<double>::epsilon() / 2;
   int in_blend = 0;
   for (int n = 0; n < 20000; ++n) {
     const int k = static_cast<int>(rng() % chain6::kNumGaussians);
@@ -66,57 +72,58 @@ TEST_CASE("the weights sum to 1: with every A^k = 0 and B^k = c, f = c to roundi
     if (!e.in_domain) continue;
     ++in_blend;
     for (int i = 0; i < 6; ++i) {
-      CHECK(std::abs(e.velocity[i] - const_b[i]) <= 4e-16 * const_b[i]);
-      CHECK(std::abs(g.velocity[i] - const_b[i]) <= 4e-15 * const_b[i]);
+      CHECK(std::abs(e.velocity[i] - const_b[i]) <= 5 * u * const_b[i]);
+      CHECK(std::abs(g.velocity[i] - const_b[i]) <=
+            (3 * chain6::kNumGaussians + 1) * u * const_b[i]);
     }
   }
   CHECK(in_blend > 10000);
 }
 
 TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", "", double, float) {
-  // Points on the boundary band (test_equivalence) are not judged: f jumps there. The value
-  // must be > 0 elsewhere (float: > -1e-5 of its scale, the float rounding of the blend).
+  // Points whose region or D membership rounding decides (tests/support/rounding_bounds.hpp) are
+  // not judged: f jumps there. Elsewhere the value must be > 0; in Omega^1, where f vanishes at
+  // the target and is only A x plus the rounding residue of the blend near it, > -(its
+  // rounding): sum_i |x_i| V_i (V the bound on f's rounding) + d u sum_i |x_i f_i|.
   auto check = [](const auto& m, const char* file, std::uint64_t seed) {
     using View = std::decay_t<decltype(m)>;
     using S = typename View::Scalar;
     constexpr int d = View::Dim;
     INFO(file << ", seed " << seed);
     const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
-    double extent = 0;  // the model's size: max |mu_x^k|
-    for (const auto& g : model.gaussians)
-      extent = std::max(extent, g.mu.head(d).cwiseAbs().maxCoeff());
+    const double u = std::numeric_limits<S>::epsilon() / 2;
+    const bmds::test::RoundingBounds rounding(model, u);
     int judged = 0;
     for (const auto& state : bmds::test::sample_states(model, 20000, seed, 1e3)) {
       S x[d];
-      double largest = 0;
+      bool at_target = true;
       for (int i = 0; i < d; ++i) {
         x[i] = static_cast<S>(state[i] - model.target[i]);
-        largest = std::max(largest, std::abs(static_cast<double>(x[i])));
+        at_target = at_target && x[i] == S(0);
       }
-      // (b) excludes the target itself. Next to it f is the rounding residue of the exact
-      // cancellation B^1 h1 + B^2 h2 = 0 (~eps |B|), not A x: such points are not judged.
-      if (!(largest > (std::is_same_v<S, double> ? 1e-8 : 1e-3) * extent)) continue;
+      if (at_target) continue;  // (b) is about xi != xi*
       const auto e = bmds::evaluate_centred(m, x);
       if (!e.in_domain) continue;
       Eigen::VectorXd xd(d);
       for (int i = 0; i < d; ++i) xd[i] = static_cast<double>(x[i]) + model.target[i];
       const auto o = bmds::test::oracle_evaluate(model, xd);
-      const double band = std::is_same_v<S, double> ? 1e-9 : 1e-4;
-      if (std::abs(o.nearest_gap) < band * 100 || std::abs(o.domain_gap) < band ||
-          std::abs(o.plane_gap) < band) {
-        continue;
-      }
+      const auto bounds = rounding.at(xd, o);
+      if (bmds::test::within_rounding(o, bounds)) continue;
       const int r = e.region - 1;
-      S scale = 0;
-      for (int i = 0; i < d; ++i) scale += std::abs(x[i]) * std::abs(e.velocity[i]);
       const S value = bmds::model::condition_b(m, r, x, e.velocity.data()).value;
-      ++judged;
-      INFO("region " << e.region << " at " << xd.transpose() << ": " << value);
-      if (std::is_same_v<S, double> || r != 0) {
-        REQUIRE(value > 0);
-      } else {
-        REQUIRE(value > -S(1e-5) * scale);  // float near the target: rounding of the blend
+      double tolerance = 0;  // Omega^1's -x . f vanishes at the target: its rounding
+      if (r == 0) {
+        for (int i = 0; i < d; ++i) {
+          const double xi_abs = std::abs(static_cast<double>(x[i]));
+          tolerance +=
+              xi_abs * (bounds.velocity[i] + d * u * std::abs(static_cast<double>(e.velocity[i])));
+        }
       }
+      ++judged;
+      INFO("region " << e.region << " at " << xd.transpose() << ": " << value << ", tolerance "
+                     << tolerance);
+      REQUIRE(static_cast<double>(value) > -tolerance);
+      if (r != 0) REQUIRE(value > 0);
     }
     CHECK(judged > 5000);
   };

@@ -16,10 +16,13 @@ struct OracleResult {
   int region = 0;  ///< 1..K in Omega^k; 0 outside D
   bool in_domain = false;
   // Distances to the decision boundaries (for the boundary band of the comparison):
-  double nearest_gap = 0;  ///< log N_(nearest) - log N_(second nearest)
-  double domain_gap = 0;   ///< log p - log delta
-  double plane_gap = 0;    ///< v^j . (x - mu^j) / (|x| + |mu^j|) for the nearest j > 1
-  double term_scale = 0;   ///< max_k |A^k x| + |B^k|: the magnitude of the blended terms
+  double nearest_gap = 0;       ///< log N_(nearest) - log N_(second nearest)
+  double domain_gap = 0;        ///< log p - log delta
+  double plane_gap = 0;         ///< v^j . (x - mu^j) / (|x| + |mu^j|) for the nearest j > 1
+  double plane_value = 0;       ///< v^j . (x - mu^j) itself (0 when j = 1: no plane decides)
+  double term_scale = 0;        ///< max_k |A^k x| + |B^k|: the magnitude of the blended terms
+  int nearest = 0, second = 0;  ///< 0-based: the nearest and the second nearest Gaussian
+  double h_lo = 1;              ///< the pair's weight of G^k in Omega^k, k < K
 };
 
 /// Eq. 10 at xi (original coordinates), by the book.
@@ -45,8 +48,13 @@ inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::
     if (log_n[static_cast<std::size_t>(k)] > log_n[static_cast<std::size_t>(nearest)]) nearest = k;
   }
   double second = -INFINITY;
+  r.nearest = nearest;
+  r.second = nearest;
   for (int k = 0; k < num_k; ++k) {
-    if (k != nearest) second = std::max(second, log_n[static_cast<std::size_t>(k)]);
+    if (k != nearest && log_n[static_cast<std::size_t>(k)] > second) {
+      second = log_n[static_cast<std::size_t>(k)];
+      r.second = k;
+    }
   }
   const double log_max = log_n[static_cast<std::size_t>(nearest)];
   r.nearest_gap = log_max - second;
@@ -72,6 +80,7 @@ inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::
   if (nearest > 0) {
     const auto& g = model.gaussians[static_cast<std::size_t>(nearest)];
     const double along = g.v.dot(x - g.mu.head(d));
+    r.plane_value = along;
     r.plane_gap = along / (x.norm() + g.mu.head(d).norm());
     if (along > 0) region = nearest - 1;
   } else {
@@ -93,6 +102,7 @@ inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::
   } else {
     h_lo = 1.0 / (1.0 + std::exp(l_hi - l_lo));
   }
+  r.h_lo = h_lo;
   r.velocity = h_lo * (lo.A * x + lo.B) + (1.0 - h_lo) * (hi.A * x + hi.B);
   return r;
 }
