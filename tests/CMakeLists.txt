@@ -215,6 +215,7 @@ bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp L
 bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp
   support/allocation_counter.cpp LIBS bmds::firmware_sim)
+target_include_directories(test_can_no_alloc PRIVATE ${BMDS_GOLDEN_DIR})
 # Replacing the global operator new/delete on top of malloc/free is what that test is about.
 target_compile_options(test_can_no_alloc PRIVATE -Wno-mismatched-new-delete)
 # The `vcan` test: real SocketCAN on Debian's kernel inside qemu (firmware_sim/vm/), one boot for
@@ -229,6 +230,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 bmds_add_test(test_can_katana_task SOURCES firmware_sim/test_can_katana_task.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_model_field SOURCES firmware_sim/test_can_model_field.cpp LIBS bmds::firmware_sim)
+target_include_directories(test_can_model_field PRIVATE ${BMDS_GOLDEN_DIR})
 bmds_add_test(test_can_katana_scenario SOURCES firmware_sim/test_can_katana_scenario.cpp LIBS bmds::firmware_sim bmds::trainer)
 bmds_add_test(test_can_hoap3_drawing SOURCES firmware_sim/test_can_hoap3_drawing.cpp LIBS bmds::firmware_sim bmds::trainer)
 bmds_add_test(test_can_dbc SOURCES firmware_sim/test_can_dbc.cpp LIBS bmds::firmware_sim)

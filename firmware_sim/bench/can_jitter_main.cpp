@@ -9,7 +9,7 @@
 
 #include "../tools/tool_cli.hpp"
 #include "bmds/firmware_sim/katana_setup.hpp"
-#include "bmds/firmware_sim/velocity_fields.hpp"
+#include "bmds/firmware_sim/linear_attractor.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
 
@@ -48,14 +48,12 @@ int main(int argc, char** argv) {
 
   // A cell whose target keeps moving (the DS never rests), so every cycle does real work.
   const double start[katana::kJoints] = {0.8, 0.4, 1.2, 0.9, -0.3, 0.2};
-  LinearAttractorField<katana::kJoints> field;
   const double target[katana::kJoints] = {-0.7, 0.7, 0.9, 1.1, 0.4, 0.5};
-  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = target[j];
-  field.gain_per_s = 1.0;
+  const LinearAttractorModel<katana::kJoints> model(target, 1.0);
   ServoParams servos[katana::kJoints];
   for (int j = 0; j < katana::kJoints; ++j) servos[j] = servo_params(katana::kArm, j + 1, start[j]);
-  VirtualRig<katana::kJoints, LinearAttractorField<katana::kJoints>> rig(
-      RigOptions{}, servos, controller_config(katana::kArm, period_us), field);
+  VirtualRig<katana::kJoints, LinearAttractorModel<katana::kJoints>> rig(
+      RigOptions{}, servos, controller_config(katana::kArm, period_us), model);
 
   const RealtimeSetup rt = try_realtime(80);
   std::fputs(rt.warnings.c_str(), stderr);

@@ -1,5 +1,6 @@
 // bmds_can_controller: the joint controller on a SocketCAN interface, following a linear
-// attractor to --target (the stand-in for a generated model in the VM tests). Two clocks:
+// attractor to --target (a one-Gaussian model stepped by the runtime, the stand-in for a
+// generated model in the VM tests). Two clocks:
 // wall (absolute deadlines, overruns counted, mlockall/SCHED_FIFO attempted) and paced
 // (bus_paced.hpp: virtual time advanced per SYNC once the nodes have answered, for tests on
 // machines whose timing cannot be trusted, such as an emulated guest).
@@ -12,8 +13,8 @@
 
 #include "bmds/firmware_sim/bus_paced.hpp"
 #include "bmds/firmware_sim/katana_setup.hpp"
+#include "bmds/firmware_sim/linear_attractor.hpp"
 #include "bmds/firmware_sim/socketcan_port.hpp"
-#include "bmds/firmware_sim/velocity_fields.hpp"
 #include "bmds/firmware_sim/wall_clock.hpp"
 #include "tool_cli.hpp"
 
@@ -111,7 +112,8 @@ void check_options(Options& o) {
     cli::refuse("--feedback-timeout-ms", "must be within 1..10000");
 }
 
-using Controller = JointController<katana::kJoints, LinearAttractorField<katana::kJoints>>;
+using Model = LinearAttractorModel<katana::kJoints>;
+using Controller = JointController<katana::kJoints, Model>;
 
 /// Wall clock: polls at absolute deadlines; prints the wake-up latencies.
 void run_wall_clock(Controller& controller, std::uint64_t t0, std::uint32_t tick_us,
@@ -172,9 +174,7 @@ int main(int argc, char** argv) {
   const double period = o.period_us;
   const ControllerFault expected = kFaultNames.at(o.expect_fault);
 
-  LinearAttractorField<katana::kJoints> field;
-  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = target[j];
-  field.gain_per_s = o.gain_per_s;
+  const Model model(target.data(), o.gain_per_s);
 
   const bool paced = o.clock == "paced";
   const std::uint64_t t0 = monotonic_us();
@@ -195,10 +195,10 @@ int main(int argc, char** argv) {
   config.startup_timeout_us = 3000000;
   const auto end_us = static_cast<std::uint64_t>(o.duration_s * 1e6);
   if (paced) {
-    controller.configure(config, field, inbox, 0);
+    controller.configure(config, model, inbox, 0);
     run_paced(controller, *port, inbox, config, end_us, static_cast<int>(o.grace_ms));
   } else {
-    controller.configure(config, field, *port, 0);
+    controller.configure(config, model, *port, 0);
     run_wall_clock(controller, t0, static_cast<std::uint32_t>(period / o.polls_per_cycle), end_us);
   }
 

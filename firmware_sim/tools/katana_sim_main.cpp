@@ -14,7 +14,7 @@
 
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/katana_task.hpp"
-#include "bmds/firmware_sim/velocity_fields.hpp"
+#include "bmds/firmware_sim/linear_attractor.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/model_file.hpp"
@@ -140,8 +140,8 @@ struct RunResult {
   std::string fault;
 };
 
-template <typename Field>
-RunResult run_one(const Field& field, const Joints& start, const katana::Task& task,
+template <typename View>
+RunResult run_one(const View& model, const Joints& start, const katana::Task& task,
                   const Options& o, bool keep_trace, std::string* trace_text, std::string* paths,
                   katana::PlotData* plot, int run_index) {
   ServoParams servos[katana::kJoints];
@@ -151,7 +151,7 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
   options.seed = o.seed;
   const double duration_s = o.duration_s;
   options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
-  VirtualRig<katana::kJoints, Field> rig(options, servos, controller_config(katana::kArm), field);
+  VirtualRig<katana::kJoints, View> rig(options, servos, controller_config(katana::kArm), model);
   if (!o.push.empty()) {
     const int joint = static_cast<int>(o.push[0]);
     rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(o.push[1] * 1e6), o.push[2], 0,
@@ -217,8 +217,8 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
   return r;
 }
 
-template <typename Field>
-int run_all(const Field& field, const std::vector<Joints>& starts, int demo_count,
+template <typename View>
+int run_all(const View& model, const std::vector<Joints>& starts, int demo_count,
             const katana::Task& task, const Options& o) {
   const double clearance_required = o.clearance_m;
   std::string trace_text, paths = "run,t,x,y,z,clearance\n";
@@ -232,7 +232,7 @@ int run_all(const Field& field, const std::vector<Joints>& starts, int demo_coun
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const bool first = i == 0;
     const RunResult r =
-        run_one(field, starts[i], task, o, first && !o.trace.empty(), &trace_text,
+        run_one(model, starts[i], task, o, first && !o.trace.empty(), &trace_text,
                 o.paths.empty() ? nullptr : &paths, plot_ptr, static_cast<int>(i + 1));
     const bool ok = r.converged && r.min_clearance_m >= clearance_required && r.violations == 0 &&
                     r.fault.empty();
@@ -283,7 +283,30 @@ std::vector<Joints> all_starts(const std::vector<Joints>& demo_starts, const Opt
   return starts;
 }
 
-/// Runs the scenario with the field --model names.
+/// Runs a model file's packed arrays through a fixed-dimension view of capacity MaxK (the
+/// evaluator's per-call log-density scratch on the stack; a generated header sizes it exactly).
+template <int MaxK>
+int run_packed(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
+               int demo_count, const katana::Task& task, const Options& o) {
+  using View = bmds::ModelView<double, katana::kJoints, MaxK>;
+  const bmds::model::PackedView d = packed.view();
+  const View view{d.dim, d.num_gaussians, d.target,     d.mu_x, d.inv_chol, d.log_norm, d.A,
+                  d.B,   d.normal,        d.log_delta_k};
+  return run_all(view, starts, demo_count, task, o);
+}
+
+/// The smallest of a few capacities that holds the model's K: 16 Gaussians take 128 B of stack
+/// per call in the 1 kHz loop, where the trainer's capacity of 2,048 would take 16 KB.
+int run_sized(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
+              int demo_count, const katana::Task& task, const Options& o) {
+  const int k = packed.num_gaussians;
+  if (k <= 16) return run_packed<16>(packed, starts, demo_count, task, o);
+  if (k <= 64) return run_packed<64>(packed, starts, demo_count, task, o);
+  if (k <= 256) return run_packed<256>(packed, starts, demo_count, task, o);
+  return run_packed<bmds::model::kPackedMaxK>(packed, starts, demo_count, task, o);
+}
+
+/// Runs the scenario with the model --model names (none: a linear attractor to the demos' end).
 int run_scenario(const Options& o) {
   std::vector<Joints> demo_starts;
   Joints end{};
@@ -299,9 +322,7 @@ int run_scenario(const Options& o) {
     static_assert(generated::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
     std::printf("generated model %s: %d Gaussians\n", generated::kModelSha256,
                 generated::kNumGaussians);
-    ModelViewField<generated::View> field;
-    field.view = &generated::kModel;
-    return run_all(field, starts, demo_count, task, o);
+    return run_all(generated::kModel, starts, demo_count, task, o);
 #else
     bad_input(
         "--model generated: this build has no generated header (configure with "
@@ -315,24 +336,12 @@ int run_scenario(const Options& o) {
                 ", the Katana scenario needs 6 (joint space)");
     const bmds::model::PackedModel packed =
         bmds::model::pack_model(model.target, model.gaussians, model.delta);
-    // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
-    // dynamic view, with the fixed-size vectors a generated header has.
-    using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
-    const bmds::model::PackedView dynamic_view = packed.view();
-    const KatanaView view{
-        dynamic_view.dim,      dynamic_view.num_gaussians, dynamic_view.target, dynamic_view.mu_x,
-        dynamic_view.inv_chol, dynamic_view.log_norm,      dynamic_view.A,      dynamic_view.B,
-        dynamic_view.normal,   dynamic_view.log_delta_k};
-    std::printf("model %s: %d Gaussians\n", o.model.c_str(), view.num_gaussians);
-    ModelViewField<KatanaView> field;
-    field.view = &view;
-    return run_all(field, starts, demo_count, task, o);
+    std::printf("model %s: %d Gaussians\n", o.model.c_str(), packed.num_gaussians);
+    return run_sized(packed, starts, demo_count, task, o);
   }
-  LinearAttractorField<katana::kJoints> field;
-  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = end[static_cast<std::size_t>(j)];
-  field.gain_per_s = 1.5;
+  const LinearAttractorModel<katana::kJoints> attractor(end.data(), 1.5);
   std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
-  return run_all(field, starts, demo_count, task, o);
+  return run_all(attractor, starts, demo_count, task, o);
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // Shared set-up of the Katana cell for the firmware_sim tests: six servos, the controller
-// following a linear attractor (a stand-in for a trained model), virtual time.
+// following a linear attractor (a one-Gaussian model, the stand-in for a trained one, stepped
+// by the runtime like any model), virtual time.
 #pragma once
 
 #include <cmath>
 
 #include "bmds/firmware_sim/katana_setup.hpp"
-#include "bmds/firmware_sim/velocity_fields.hpp"
+#include "bmds/firmware_sim/linear_attractor.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
 
 namespace bmds::fw::test {
@@ -13,27 +14,25 @@ namespace bmds::fw::test {
 inline constexpr double kStart[katana::kJoints] = {0.8, 0.4, 1.2, 0.9, -0.3, 0.2};
 inline constexpr double kTarget[katana::kJoints] = {-0.7, 0.7, 0.9, 1.1, 0.4, 0.5};
 
-using Field = LinearAttractorField<katana::kJoints>;
-using Rig = VirtualRig<katana::kJoints, Field>;
+using Attractor = LinearAttractorModel<katana::kJoints>;
+using Rig = VirtualRig<katana::kJoints, Attractor>;
 
-inline Field attractor(const double* target = kTarget, double gain_per_s = 1.5) {
-  Field field;
-  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = target[j];
-  field.gain_per_s = gain_per_s;
-  return field;
+inline Attractor attractor(const double* target = kTarget, double gain_per_s = 1.5) {
+  return Attractor(target, gain_per_s);
 }
 
-template <typename F = Field>
-std::unique_ptr<VirtualRig<katana::kJoints, F>> make_rig(const F& field, std::uint64_t seed = 1,
-                                                         std::size_t trace_capacity = 0,
-                                                         const double* start = kStart) {
+template <typename View = Attractor>
+std::unique_ptr<VirtualRig<katana::kJoints, View>> make_rig(const View& model,
+                                                            std::uint64_t seed = 1,
+                                                            std::size_t trace_capacity = 0,
+                                                            const double* start = kStart) {
   ServoParams servos[katana::kJoints];
   for (int j = 0; j < katana::kJoints; ++j) servos[j] = servo_params(katana::kArm, j + 1, start[j]);
   RigOptions options;
   options.seed = seed;
   options.trace_capacity = trace_capacity;
-  return std::make_unique<VirtualRig<katana::kJoints, F>>(options, servos,
-                                                          controller_config(katana::kArm), field);
+  return std::make_unique<VirtualRig<katana::kJoints, View>>(
+      options, servos, controller_config(katana::kArm), model);
 }
 
 template <typename R>

@@ -49,14 +49,22 @@ void require_safe_stop(R& rig, ControllerFault reason, int node, std::uint64_t a
   }
 }
 
-/// A field whose output turns NaN once joint 1 passes `threshold_rad` (a corrupted model).
-struct NanAfter {
-  Field inner;
-  double threshold_rad = 0.0;
-  bool operator()(const double* q, double* q_dot) const noexcept {
-    inner(q, q_dot);
-    if (q[0] < threshold_rad) q_dot[3] = std::numeric_limits<double>::quiet_NaN();
-    return true;
+/// The attractor as a view over arrays the test owns, so that it can overwrite them mid-motion
+/// (a model corrupted in memory).
+struct CorruptibleAttractor {
+  double target[katana::kJoints] = {}, mu[katana::kJoints] = {},
+         inv_chol[katana::kJoints * katana::kJoints] = {}, log_norm[1] = {},
+         a[katana::kJoints * katana::kJoints] = {}, b[katana::kJoints] = {},
+         normal[katana::kJoints] = {1.0};
+  CorruptibleAttractor() {
+    for (int j = 0; j < katana::kJoints; ++j) {
+      target[j] = kTarget[j];
+      inv_chol[j * katana::kJoints + j] = 1.0;
+      a[j * katana::kJoints + j] = -1.5;
+    }
+  }
+  bmds::ModelView<double, katana::kJoints, 1> view() const {
+    return {katana::kJoints, 1, target, mu, inv_chol, log_norm, a, b, normal, -1e300};
   }
 };
 
@@ -171,10 +179,12 @@ TEST_CASE("bus errors: an error frame destroying a frame, and bus-off") {
 }
 
 TEST_CASE("NaN from the dynamical system: controlled stop") {
-  NanAfter field{attractor(), 0.3};
-  auto rig = make_rig(field);
-  rig->run_until(4000000);
-  require_safe_stop(*rig, ControllerFault::kNonFinite, 0, 100000, 2000000);
+  CorruptibleAttractor model;
+  auto rig = make_rig(model.view());
+  rig->run_until(4000000, [&](std::uint64_t t) {
+    if (t == 1000000) model.a[3 * katana::kJoints + 3] = std::numeric_limits<double>::quiet_NaN();
+  });
+  require_safe_stop(*rig, ControllerFault::kNonFinite, 0, 1000000, 1001000);
 }
 
 TEST_CASE("a DS that drives a joint into its limit: stopped at the margin, never beyond") {

@@ -31,14 +31,14 @@ struct Run {
   bool fault = false;
 };
 
-template <typename Field>
-Run run_from(const Field& field, const Joints& start, const hoap3::DrawingTask& task) {
+template <typename View>
+Run run_from(const View& model, const Joints& start, const hoap3::DrawingTask& task) {
   ServoParams servos[hoap3::kJoints];
   for (int j = 0; j < hoap3::kJoints; ++j)
     servos[j] = servo_params(hoap3::kArm, j + 1, start[static_cast<std::size_t>(j)]);
   RigOptions options;
-  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, Field>>(
-      options, servos, controller_config(hoap3::kArm), field);
+  auto rig = std::make_unique<VirtualRig<hoap3::kJoints, View>>(
+      options, servos, controller_config(hoap3::kArm), model);
   Run r;
   rig->run_until(kDurationUs, [&](std::uint64_t t) {
     if (t % 10000 != 0) return;  // sample every 10 ms
@@ -135,7 +135,7 @@ TEST_CASE("Hoap-3 drawing: the trained model keeps the pen in the area and ends 
   double worst_error = 0, worst_margin = 1e9, worst_settle = 0, worst_height = 0;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     INFO("run " << i + 1 << (i < kDemoCount ? " (demo start)" : " (random start)"));
-    const Run r = run_from(model->field(), starts[i], task);
+    const Run r = run_from(model->view, starts[i], task);
     INFO("final pen error " << r.final_error_m << " m, area margin " << r.min_margin_m
                             << " m, settled at " << r.settle_s << " s");
     CHECK(r.min_margin_m > 0.0);

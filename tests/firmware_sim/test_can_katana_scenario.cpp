@@ -34,9 +34,9 @@ struct Run {
   bool fault = false;
 };
 
-template <typename Field>
-Run run_from(const Field& field, const Joints& start, const katana::Task& task) {
-  auto rig = test::make_rig(field, 1, 0, start.data());
+template <typename View>
+Run run_from(const View& model, const Joints& start, const katana::Task& task) {
+  auto rig = test::make_rig(model, 1, 0, start.data());
   rig->add_push(kPushJoint, ExternalPush{kPushAtUs, kPushRad, 0.0, 50000});
   Run r;
   rig->run_until(kDurationUs, [&](std::uint64_t t) {
@@ -102,7 +102,7 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
   double worst_error = 0, worst_clearance = 1e9, worst_settle = 0, worst_margin = 1e9;
   for (std::size_t i = 0; i < starts.size(); ++i) {
     INFO("run " << i + 1 << (i < 5 ? " (demo start)" : " (random start)"));
-    const Run r = run_from(model->field(), starts[i], task);
+    const Run r = run_from(model->view, starts[i], task);
     INFO("final error " << r.final_error_m << " m, clearance " << r.min_clearance_m
                         << " m, error at the push " << r.error_at_push_m << " m, settled at "
                         << r.settle_s << " s");

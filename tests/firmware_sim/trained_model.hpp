@@ -1,13 +1,14 @@
 // Trains a BM model on generated demonstrations exactly as `bmds train FILE.csv` does (the CSV
 // is written to a file and loaded by the trainer's loader, default options), and offers it to
-// the controller as a fixed-dimension view (the vectors a generated header has).
+// the controller as a fixed-dimension view (the vectors a generated header has) with room for
+// 64 Gaussians (the evaluator's per-call scratch; the trainer's own view has room for 2,048).
 #pragma once
 
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
-#include "bmds/firmware_sim/velocity_fields.hpp"
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
@@ -17,16 +18,11 @@ namespace bmds::fw::test {
 
 template <int N>
 struct TrainedModel {
-  using View = bmds::ModelView<double, N, bmds::model::kPackedMaxK>;
+  static constexpr int kMaxK = 64;
+  using View = bmds::ModelView<double, N, kMaxK>;
   bmds::trainer::TrainingResult result;
   bmds::model::PackedModel packed;
   View view{};
-
-  ModelViewField<View> field() const {
-    ModelViewField<View> f;
-    f.view = &view;
-    return f;
-  }
 };
 
 /// Writes `csv` to `file_name` (in the test's working directory), trains with default
@@ -42,6 +38,8 @@ std::unique_ptr<TrainedModel<N>> train_on_csv(const std::string& csv,
   m->result = bmds::trainer::train(demos, bmds::trainer::TrainParameters{});
   const bmds::model::ModelFile& model = m->result.model;
   m->packed = bmds::model::pack_model(model.target, model.gaussians, model.delta);
+  if (m->packed.num_gaussians > TrainedModel<N>::kMaxK)
+    throw std::runtime_error("the trained model has more Gaussians than the test's view holds");
   const bmds::model::PackedView d = m->packed.view();
   m->view = typename TrainedModel<N>::View{d.dim,      d.num_gaussians, d.target, d.mu_x,
                                            d.inv_chol, d.log_norm,      d.A,      d.B,

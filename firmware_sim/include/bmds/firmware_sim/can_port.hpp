@@ -16,12 +16,17 @@ struct RxFrame {
 
 class CanPort {
  public:
-  virtual ~CanPort() = default;
   /// Queues a frame for transmission; false when the transport refused it (queue full, write
   /// error). Real-time safe: yes.
   virtual bool send(const CanFrame& frame, std::uint64_t now_us) noexcept = 0;
   /// Takes the oldest received frame; false when there is none. Real-time safe: yes.
   virtual bool receive(RxFrame& out) noexcept = 0;
+
+ protected:
+  // Ports are owned by their concrete type, never deleted through CanPort: no virtual
+  // destructor, so a bare-metal build does not pull in operator delete (toolchains/ checks that
+  // the firmware links no heap).
+  ~CanPort() = default;
 };
 
 }  // namespace bmds::fw

@@ -1,8 +1,10 @@
-// The joint-space controller: each cycle it paces the bus with SYNC, reads FEEDBACK, evaluates
-// the dynamical system xi_dot = f(xi) (Eq. 10 through ModelViewField, or any velocity field),
-// integrates it into the next setpoint (explicit Euler, xi_{k+1} = xi_k + dt f(xi_k)) and sends
-// one COMMAND for all joints. configure() is the only place that may allocate; poll() never
-// does (tests/firmware_sim/test_can_no_alloc.cpp counts).
+// The joint-space controller: each cycle it paces the bus with SYNC, reads FEEDBACK, steps the
+// model's dynamical system xi_dot = f(xi) into the next setpoint through the runtime's
+// integrate_step (Eq. 10, explicit Euler xi_{k+1} = xi_k + dt f(xi_k), f scaled as a whole into
+// the joints' velocity limits), in the model's scalar type, and sends one COMMAND for all joints.
+// The reference is kept in that type too, so a float model commands exactly the bits that the
+// cross-target tests compare (toolchains/firmware_example). configure() is the only place that
+// may allocate; poll() never does (tests/firmware_sim/test_can_no_alloc.cpp counts).
 //
 // Following the DS: the reference xi is integrated from its own previous value, so the
 // setpoint is smooth; when the measured joints are further than `resync_threshold_rad` from it
@@ -22,6 +24,7 @@
 
 #include "bmds/firmware_sim/can_port.hpp"
 #include "bmds/firmware_sim/protocol.hpp"
+#include "bmds/runtime/integrate.hpp"
 
 namespace bmds::fw {
 
@@ -45,6 +48,7 @@ enum class ControllerFault : std::uint8_t {
   kSetpointBeyondLimit,
   kServoFault,
   kImplausibleFeedback,
+  kModelError,
 };
 
 inline const char* to_string(ControllerFault fault) noexcept {
@@ -69,6 +73,8 @@ inline const char* to_string(ControllerFault fault) noexcept {
       return "servo reported a fault";
     case ControllerFault::kImplausibleFeedback:
       return "implausible feedback";
+    case ControllerFault::kModelError:
+      return "the evaluator refused the model (malformed view)";
   }
   return "?";
 }
@@ -138,16 +144,27 @@ struct ControllerStats {
   std::uint64_t missed_cycles = 0;  ///< wall clock: cycles skipped because poll() came too late
 };
 
-template <int N, typename Field>
+/// `View` is a BM model view in joint space (a generated header's, the trainer's with a fixed
+/// dimension, or LinearAttractorModel), held by value: the arrays it points to must outlive
+/// the controller (a generated header's always do).
+template <int N, typename View>
 class JointController {
  public:
+  using Scalar = typename View::Scalar;
+  using State = StateVector<Scalar, View::Dim>;
+  static_assert(View::Dim == N || View::Dim == Eigen::Dynamic,
+                "the model's dimension is the number of joints");
+
   /// Sets everything up. Real-time safe: no (the only allocating step, although nothing here
   /// needs the heap today).
-  void configure(const ControllerConfig<N>& config, const Field& field, CanPort& port,
+  void configure(const ControllerConfig<N>& config, const View& model, CanPort& port,
                  std::uint64_t now_us) {
     config_ = config;
-    field_ = field;
+    model_ = model;
     port_ = &port;
+    xi_.setZero(N);
+    for (int j = 0; j < N; ++j)
+      limits_.max_rate_per_s[j] = static_cast<Scalar>(config.velocity_limit_rad_s[j]);
     state_ = ControllerState::kWaitingForNodes;
     fault_ = FaultReport{};
     stats_ = ControllerStats{};
@@ -158,7 +175,6 @@ class JointController {
     for (int i = 0; i < 256; ++i) sync_sent_[i] = false;
     for (int j = 0; j < N; ++j) {
       node_[j] = NodeView{};
-      xi_[j] = 0.0;
       stop_velocity_[j] = 0.0;
     }
   }
@@ -202,7 +218,9 @@ class JointController {
   const FaultReport& fault() const { return fault_; }
   const ControllerStats& stats() const { return stats_; }
   /// The current reference (setpoint) of joint j [rad].
-  double reference_rad(int j) const { return xi_[j]; }
+  double reference_rad(int j) const { return static_cast<double>(xi_[j]); }
+  /// The reference in the model's scalar type: the state the runtime stepped.
+  const State& reference() const { return xi_; }
   /// The last measured position of joint j [rad].
   double measured_rad(int j) const { return node_[j].position_rad; }
   std::uint64_t next_sync_us() const { return next_sync_us_; }
@@ -365,11 +383,11 @@ class JointController {
   double lower(int j) const noexcept { return config_.min_angle_rad[j] + config_.limit_margin_rad; }
   double upper(int j) const noexcept { return config_.max_angle_rad[j] - config_.limit_margin_rad; }
 
-  void send_command(const double* position, const double* velocity, std::uint64_t now_us) noexcept {
+  void send_command(const double* velocity, std::uint64_t now_us) noexcept {
     CommandMsg cmd;
     cmd.seq = ++command_seq_;
     for (int j = 0; j < N; ++j) {
-      double p = position[j];
+      double p = static_cast<double>(xi_[j]);
       // Last line of defence: whatever happened above, nothing outside the limits leaves here.
       if (!(p >= lower(j))) p = lower(j);
       if (!(p <= upper(j))) p = upper(j);
@@ -416,13 +434,12 @@ class JointController {
         raise(ControllerFault::kSilentNode, j + 1, now_us);
     }
 
-    double next[N];
     double velocity[N];
     switch (state_) {
       case ControllerState::kWaitingForNodes:
         if (all_recent && all_alive) {
           for (int j = 0; j < N; ++j) {
-            xi_[j] = node_[j].position_rad;
+            xi_[j] = static_cast<Scalar>(node_[j].position_rad);
             last_velocity_[j] = 0.0;
           }
           enabled_us_ = now_us;
@@ -437,65 +454,64 @@ class JointController {
         return;
       case ControllerState::kEnabling:
         for (int j = 0; j < N; ++j) velocity[j] = 0.0;
-        send_command(xi_, velocity, now_us);
+        send_command(velocity, now_us);
         if (all_enabled && all_recent) state_ = ControllerState::kRunning;
         return;
-      case ControllerState::kRunning: {
-        bool resync = false;
-        for (int j = 0; j < N; ++j)
-          if (std::fabs(node_[j].position_rad - xi_[j]) > config_.resync_threshold_rad)
-            resync = true;
-        if (resync) {
-          ++stats_.resyncs;
-          for (int j = 0; j < N; ++j) xi_[j] = node_[j].position_rad;
-        }
-        bool ok = field_(xi_, velocity);
-        // Scale the whole velocity (keeping its direction) into the joints' limits.
-        double scale = 1.0;
-        for (int j = 0; j < N && ok; ++j) {
-          if (!(velocity[j] - velocity[j] == 0.0)) ok = false;
-          const double a = std::fabs(velocity[j]);
-          if (a * scale > config_.velocity_limit_rad_s[j])
-            scale = config_.velocity_limit_rad_s[j] / a;
-        }
-        if (!ok) {
-          raise(ControllerFault::kNonFinite, 0, now_us);
-          break;
-        }
-        bool beyond = false;
-        int beyond_joint = 0;
-        for (int j = 0; j < N; ++j) {
-          velocity[j] *= scale;
-          next[j] = xi_[j] + dt_s * velocity[j];
-          if (!(next[j] - next[j] == 0.0)) {
-            raise(ControllerFault::kNonFinite, j + 1, now_us);
-            ok = false;
-          }
-          if (next[j] < lower(j) || next[j] > upper(j)) {
-            beyond = true;
-            if (beyond_joint == 0) beyond_joint = j + 1;
-            next[j] = next[j] < lower(j) ? lower(j) : upper(j);
-            velocity[j] = 0.0;
-          }
-        }
-        if (!ok) break;
-        for (int j = 0; j < N; ++j) {
-          xi_[j] = next[j];
-          last_velocity_[j] = velocity[j];
-        }
-        if (beyond) {
-          raise(ControllerFault::kSetpointBeyondLimit, beyond_joint, now_us);
-          break;  // the clamped setpoint becomes the start of the controlled stop
-        }
-        send_command(xi_, velocity, now_us);
+      case ControllerState::kRunning:
+        if (!follow(step_us, now_us)) break;
         return;
-      }
       case ControllerState::kStopping:
       case ControllerState::kHolding:
       case ControllerState::kStopped:
         break;
     }
     fault_cycle(dt_s, now_us);
+  }
+
+  /// One cycle of following the model: resync to the measured joints after a push, the
+  /// runtime's step (in Scalar), the limit checks, the COMMAND. False after a fault (the caller
+  /// starts the controlled stop).
+  bool follow(std::uint64_t step_us, std::uint64_t now_us) noexcept {
+    bool resync = false;
+    for (int j = 0; j < N; ++j)
+      if (std::fabs(node_[j].position_rad - static_cast<double>(xi_[j])) >
+          config_.resync_threshold_rad)
+        resync = true;
+    if (resync) {
+      ++stats_.resyncs;
+      for (int j = 0; j < N; ++j) xi_[j] = static_cast<Scalar>(node_[j].position_rad);
+    }
+    // The same period as Stepper: integer microseconds, then seconds in Scalar.
+    const Scalar dt_s = static_cast<Scalar>(step_us) * Scalar(1e-6);
+    const IntegrationStep<Scalar, View::Dim> step = integrate_step(model_, xi_, dt_s, limits_);
+    if (step.evaluation.status != Status::kOk) {
+      // kOk guarantees a finite velocity and next state; anything else stops the motion.
+      raise(step.evaluation.status == Status::kTooManyGaussians ? ControllerFault::kModelError
+                                                                : ControllerFault::kNonFinite,
+            0, now_us);
+      return false;
+    }
+    double velocity[N];
+    for (int j = 0; j < N; ++j) velocity[j] = static_cast<double>(step.evaluation.velocity[j]);
+    int beyond_joint = 0;
+    State next = step.next;
+    for (int j = 0; j < N; ++j) {
+      const double p = static_cast<double>(next[j]);
+      if (p < lower(j) || p > upper(j)) {
+        if (beyond_joint == 0) beyond_joint = j + 1;
+        next[j] = static_cast<Scalar>(p < lower(j) ? lower(j) : upper(j));
+        velocity[j] = 0.0;
+      }
+    }
+    xi_ = next;
+    for (int j = 0; j < N; ++j) last_velocity_[j] = velocity[j];
+    if (beyond_joint != 0) {
+      // The clamped setpoint becomes the start of the controlled stop.
+      raise(ControllerFault::kSetpointBeyondLimit, beyond_joint, now_us);
+      return false;
+    }
+    send_command(velocity, now_us);
+    return true;
   }
 
   /// Controlled stop: each joint's reference velocity falls to zero at its stop deceleration,
@@ -508,25 +524,25 @@ class JointController {
         double v = stop_velocity_[j] == stop_velocity_[j] ? stop_velocity_[j] : 0.0;
         const double dv = config_.stop_deceleration_rad_s2[j] * dt_s;
         v = v > dv ? v - dv : (v < -dv ? v + dv : 0.0);
-        double p = xi_[j] + v * dt_s;
+        double p = static_cast<double>(xi_[j]) + v * dt_s;
         if (!(p == p)) p = node_[j].position_rad;
         if (p < lower(j) || p > upper(j)) {
           p = p < lower(j) ? lower(j) : upper(j);
           v = 0.0;
         }
-        xi_[j] = p;
+        xi_[j] = static_cast<Scalar>(p);
         stop_velocity_[j] = v;
         velocity[j] = v;
         if (v != 0.0) at_rest = false;
       }
-      send_command(xi_, velocity, now_us);
+      send_command(velocity, now_us);
       if (at_rest) {
         state_ = ControllerState::kHolding;
         hold_until_us_ = now_us + config_.hold_us;
       }
     } else if (state_ == ControllerState::kHolding) {
       for (int j = 0; j < N; ++j) velocity[j] = 0.0;
-      send_command(xi_, velocity, now_us);
+      send_command(velocity, now_us);
       if (now_us >= hold_until_us_) {
         send_control(ControlCommand::kDisable, now_us);
         state_ = ControllerState::kStopped;
@@ -535,13 +551,14 @@ class JointController {
   }
 
   ControllerConfig<N> config_{};
-  Field field_{};
+  View model_{};
+  AxisRateLimits<Scalar, View::Dim> limits_{};
   CanPort* port_ = nullptr;
   ControllerState state_ = ControllerState::kWaitingForNodes;
   FaultReport fault_{};
   ControllerStats stats_{};
   NodeView node_[N] = {};
-  double xi_[N] = {};
+  State xi_ = State::Zero(N);  ///< the reference, in the model's scalar type
   double last_velocity_[N] = {};
   double stop_velocity_[N] = {};
   CanFrame control_frame_{};

@@ -18,7 +18,7 @@ class SocketCanPort final : public CanPort {
   /// Real-time safe: no.
   explicit SocketCanPort(const std::string& iface, std::uint64_t epoch_us = 0,
                          int receive_buffer_bytes = 4 << 20);
-  ~SocketCanPort() override;
+  ~SocketCanPort();
   SocketCanPort(const SocketCanPort&) = delete;
   SocketCanPort& operator=(const SocketCanPort&) = delete;
 

@@ -21,12 +21,13 @@ struct RigOptions {
   std::size_t trace_capacity = 0;  ///< frames to keep; 0: no trace
 };
 
-template <int N, typename Field>
+/// `View`: the model the controller follows (see JointController).
+template <int N, typename View>
 class VirtualRig {
  public:
   /// Builds the cell (allocates). `servos` holds N parameter sets. Real-time safe: no.
   VirtualRig(const RigOptions& options, const ServoParams* servos,
-             const ControllerConfig<N>& config, const Field& field)
+             const ControllerConfig<N>& config, const View& model)
       : options_(options),
         bus_(VirtualBus::Config{options.rates, 512, 256, options.seed}),
         controller_port_(bus_.add_port()),
@@ -39,7 +40,7 @@ class VirtualRig {
     }
     for (int j = 0; j < N; ++j)
       servos_.push_back(std::make_unique<ServoNode>(servos[j], bus_.add_port()));
-    controller_.configure(config, field, controller_port_, 0);
+    controller_.configure(config, model, controller_port_, 0);
   }
 
   void add_fault(const FaultRule& rule) { bus_.add_fault(rule); }
@@ -68,7 +69,7 @@ class VirtualRig {
   }
 
   std::uint64_t now_us() const { return now_us_; }
-  JointController<N, Field>& controller() { return controller_; }
+  JointController<N, View>& controller() { return controller_; }
   const ServoNode& servo(int joint) const { return *servos_[joint]; }
   const VirtualBus& bus() const { return bus_; }
   const CommandMonitor& monitor() const { return monitor_; }
@@ -93,7 +94,7 @@ class VirtualRig {
   CommandMonitor monitor_;
   std::unique_ptr<TraceRecorder> trace_;
   std::vector<std::unique_ptr<ServoNode>> servos_;
-  JointController<N, Field> controller_;
+  JointController<N, View> controller_;
   std::uint64_t now_us_ = 0;
 };
 
