@@ -13,9 +13,10 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND CMAKE_SYSTEM_PROCESSOR STREQUAL "arm
 endif()
 
 # The firmware also runs the consumer example's 1 kHz loop (examples/consumer/control_loop.hpp),
-# so that the consumer built against the installed package can be compared with it.
+# so that the consumer built against the installed package can be compared with it, and the CAN
+# controller's cycle (firmware_sim's header-only joint_controller.hpp).
 set(_bmds_firmware_includes ${CMAKE_CURRENT_SOURCE_DIR}/firmware_example
-                            ${PROJECT_SOURCE_DIR}/examples/consumer)
+                            ${PROJECT_SOURCE_DIR}/examples/consumer ${PROJECT_SOURCE_DIR}/firmware_sim/include)
 add_library(bmds_firmware_models INTERFACE)
 add_library(bmds::firmware_models ALIAS bmds_firmware_models)
 target_include_directories(bmds_firmware_models INTERFACE ${PROJECT_SOURCE_DIR}/tests/golden
