@@ -13,18 +13,21 @@ probe="$build/benchmarks/instruction_probe"
 command -v valgrind >/dev/null || { echo "instructions.sh: valgrind is not installed" >&2; exit 2; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-printf "%-9s %7s %7s %7s %7s %7s\n" model states min median max max/med
+printf "%-9s %-8s %7s %7s %7s %7s %7s\n" model build states min median max max/med
 models="chain2 chain2f chain6 chain6f${BMDS_BENCH_USER:+ user userf}"
+for build in board release; do
 for model in $models; do
   valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file="$work/$model.%p" \
-    "$probe" "$model" "$states" >/dev/null 2>"$work/$model.log"
+    "$probe" "$model" "$build" "$states" >/dev/null 2>"$work/$model.log"
   # One dump per state; each dump's "totals:" line is its instruction count (Ir).
   cat "$work/$model".[0-9]* 2>/dev/null | awk '/^totals:/ {print $2}' | grep -v '^0$' | sort -n \
     > "$work/$model.counts" || true
   n=$(wc -l < "$work/$model.counts")
   [ "$n" -gt 0 ] || { echo "instructions.sh: no counts for $model (see $work/$model.log)" >&2; exit 1; }
-  awk -v model="$model" '{v[NR] = $1} END {
+  awk -v model="$model" -v build="$build" '{v[NR] = $1} END {
       med = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2;
-      printf "%-9s %7d %7d %7d %7d %7.2f\n", model, NR, v[1], med, v[NR], v[NR] / med }' \
+      printf "%-9s %-8s %7d %7d %7d %7d %7.2f\n", model, build, NR, v[1], med, v[NR], v[NR] / med }' \
     "$work/$model.counts"
+  rm -f "$work/$model".[0-9]*
+done
 done
