@@ -11,6 +11,7 @@ add_library(bmds_evaluation STATIC
   src/lwpr.cpp
   src/dmp.cpp
   src/benchmark.cpp
+  src/benchmark_report.cpp
   src/plots.cpp
 )
 add_library(bmds::evaluation ALIAS bmds_evaluation)

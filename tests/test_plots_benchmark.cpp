@@ -130,3 +130,30 @@ TEST_CASE("benchmark on one LASA shape fills both protocols' tables") {
   const std::string csv = benchmark_csv(r);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
 }
+
+TEST_CASE("benchmark means compare the methods over the shapes that every method has") {
+  // Hand-made rows: method B has no model on shape s3, where A's e_bar is large. The means must
+  // leave s3 out for both methods (A: 0.2 over s1, s2, not 1.4 over all three) and say so.
+  BenchmarkResult r;
+  const auto row = [](const char* shape, const char* method, double ebar) {
+    BenchmarkRow x;
+    x.protocol = "paper";
+    x.shape = shape;
+    x.method = method;
+    x.size = 3;
+    x.ebar = x.ebar_moving = ebar;
+    x.verified_fraction = 1.0;
+    return x;
+  };
+  r.rows = {row("s1", "A", 0.1), row("s1", "B", 0.5), row("s2", "A", 0.3), row("s2", "B", 0.7),
+            row("s3", "A", 3.8)};
+  const std::string md = benchmark_markdown(r);
+  INFO(md);
+  CHECK(md.find("over the 2 shapes on which every method has a model (left out: s3)") !=
+        std::string::npos);
+  CHECK(md.find("| A | 0.2000 |") != std::string::npos);
+  CHECK(md.find("| B | 0.6000 |") != std::string::npos);
+  CHECK(md.find("| A | 1.4000 |") == std::string::npos);  // A over all its shapes: not compared
+  const std::string summary = benchmark_summary(r);
+  CHECK(summary.find("A: e_bar 0.2000;") != std::string::npos);
+}

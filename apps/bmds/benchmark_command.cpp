@@ -27,6 +27,21 @@ struct BenchmarkArgs {
   int default_k = 8;
 };
 
+// The run's options as a command line, for the report's header (no paths: they are the
+// machine's, not the result's).
+std::string command_line(const BenchmarkArgs& args) {
+  std::string out = "bmds benchmark";
+  if (!args.shapes.empty()) {
+    out += " --shapes";
+    for (const auto& s : args.shapes) out += " " + s;
+  }
+  out += " --methods";
+  for (const auto& m : args.methods) out += " " + m;
+  out += " --default-k " + std::to_string(args.default_k) + " --seed " + std::to_string(args.seed);
+  if (args.no_plots) out += " --no-plots";
+  return out;
+}
+
 int run_benchmark(const BenchmarkArgs& args) {
   const auto dir = evaluation::find_lasa_mat_dir(args.lasa_dir);
   if (!dir) {
@@ -45,9 +60,10 @@ int run_benchmark(const BenchmarkArgs& args) {
   o.plots = !args.no_plots;
   o.seed = args.seed;
   std::error_code ec;
-  if (std::filesystem::equivalent(args.out_dir, dir, ec)) {
+  if (std::filesystem::equivalent(args.out_dir, *dir, ec)) {
     throw model::InputError(args.out_dir, 0, "-o", "is the LASA folder: it would be written into");
   }
+  o.command = command_line(args);
   std::filesystem::create_directories(args.out_dir);
   const evaluation::BenchmarkResult result = evaluation::run_benchmark(o);
   const std::filesystem::path out(args.out_dir);

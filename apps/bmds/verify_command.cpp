@@ -39,14 +39,6 @@ struct VerifyArgs {
 // Bounds the work per start (and its recorded path): 10^7 steps of a K = 10 model are ~10 s.
 constexpr double kMaxStepsPerStart = 1e7;
 
-// Euler with a step well inside the stability limit of the fastest local linear model
-// (|1 + dt lambda| < 1 needs dt < 2 / |lambda|; rho(A) <= |A|_F).
-double default_dt(const model::ModelFile& model) {
-  double fastest = 0.0;
-  for (const auto& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
-  return fastest > 0.0 ? std::min(0.05, 0.1 / fastest) : 0.01;
-}
-
 int run_verify(const VerifyArgs& args) {
   const model::ModelFile file = model::read_model_file(args.model);
   const evaluation::BmModel model(file);
@@ -75,7 +67,7 @@ int run_verify(const VerifyArgs& args) {
   o.box = evaluation::enlarge(
       demos.empty() ? evaluation::model_box(file) : evaluation::demos_box(demos), args.enlarge);
   o.target = file.target;
-  o.dt_s = args.dt_given->count() > 0 ? args.dt_s : default_dt(file);
+  o.dt_s = args.dt_given->count() > 0 ? args.dt_s : evaluation::default_verify_dt(file);
   o.time_limit_s = args.time_limit_s;
   if (o.time_limit_s / o.dt_s > kMaxStepsPerStart) {
     throw model::InputError("options", 0, "--time-limit",

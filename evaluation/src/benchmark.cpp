@@ -158,6 +158,37 @@ PathMetrics path_metrics(const MotionModel& m, const trainer::Demonstrations& de
           all ? sum.frechet / n : kNaN};
 }
 
+// What `bmds verify MODEL --lasa-shape SHAPE` reports, with its defaults.
+BmVerification verify_like_cli(const BmModel& bm, const std::string& shape,
+                               const trainer::Demonstrations& demos) {
+  const auto start = Clock::now();
+  VerifyOptions vo;
+  vo.box = enlarge(demos_box(demos), 0.5);
+  vo.target = bm.file().target;
+  vo.dt_s = default_verify_dt(bm.file());
+  vo.time_limit_s = 60.0;
+  const VerifyReport report = verify(bm, vo);
+  BmVerification v;
+  v.shape = shape;
+  v.passed = report.passed();
+  v.converged = report.converged();
+  v.total = report.total();
+  v.findings = static_cast<int>(report.findings.size());
+  for (const StartSet& set : report.sets) {
+    if (set.converged > 0 && set.slowest_s >= v.slowest_s) {
+      v.slowest_s = set.slowest_s;
+      std::ostringstream where;
+      where << "(";
+      for (Eigen::Index i = 0; i < set.slowest_start.size(); ++i)
+        where << (i > 0 ? ", " : "") << set.slowest_start[i];
+      where << ") in the " << set.name;
+      v.slowest_start = where.str();
+    }
+  }
+  v.time_s = seconds_since(start);
+  return v;
+}
+
 trainer::Demonstrations slice(const trainer::Demonstrations& demos, size_t from, size_t to) {
   return trainer::Demonstrations(demos.begin() + static_cast<long>(from),
                                  demos.begin() + static_cast<long>(std::min(to, demos.size())));
@@ -237,6 +268,11 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
         row.dtwd_train = row.dtwd_test = kNaN;
         result.rows.push_back(row);
       }
+      for (const Fitted& f : fitted) {
+        const auto* bm = dynamic_cast<const BmModel*>(f.model.get());
+        if (bm != nullptr && o.verify_bm)
+          result.verifications.push_back(verify_like_cli(*bm, shape, demos));
+      }
       if (o.plots && demos[0].pos.rows() == 2 && !o.out_dir.empty()) {
         ShapePlot plot;
         plot.shape = shape;
@@ -295,250 +331,9 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
       result.notes.push_back(std::string("overview plot failed: ") + e.what());
     }
   }
+  result.command = o.command;
   result.run_time_s = seconds_since(start);
   return result;
-}
-
-namespace {
-
-std::string fmt(double v, int precision = 4) {
-  if (std::isnan(v)) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(precision) << v;
-  return out.str();
-}
-
-std::vector<std::string> methods_of(const BenchmarkResult& r) {
-  std::vector<std::string> out;
-  for (const auto& row : r.rows) {
-    bool seen = false;
-    for (const auto& m : out) seen = seen || m == row.method;
-    if (!seen) out.push_back(row.method);
-  }
-  return out;
-}
-
-std::vector<std::string> shapes_of(const BenchmarkResult& r) {
-  std::vector<std::string> out;
-  for (const auto& row : r.rows) {
-    if (out.empty() || out.back() != row.shape) out.push_back(row.shape);
-  }
-  return out;
-}
-
-const BenchmarkRow* find(const BenchmarkResult& r, const std::string& protocol,
-                         const std::string& shape, const std::string& method) {
-  for (const auto& row : r.rows) {
-    if (row.protocol == protocol && row.shape == shape && row.method == method) return &row;
-  }
-  return nullptr;
-}
-
-template <typename Get>
-double mean_of(const BenchmarkResult& r, const std::string& protocol, const std::string& method,
-               Get get) {
-  double sum = 0.0;
-  int n = 0;
-  for (const auto& row : r.rows) {
-    if (row.protocol == protocol && row.method == method) {
-      sum += get(row);
-      ++n;
-    }
-  }
-  return n > 0 ? sum / n : kNaN;
-}
-
-// Medians too: a few diverging roll-outs (GMR-EM, LWPR) set the means of path metrics.
-template <typename Get>
-double median_of(const BenchmarkResult& r, const std::string& protocol, const std::string& method,
-                 Get get) {
-  std::vector<double> values;
-  for (const auto& row : r.rows) {
-    if (row.protocol == protocol && row.method == method) values.push_back(get(row));
-  }
-  if (values.empty()) return kNaN;
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-}  // namespace
-
-std::string benchmark_markdown(const BenchmarkResult& r) {
-  const auto methods = methods_of(r);
-  const auto shapes = shapes_of(r);
-  std::ostringstream md;
-  md << "# Table I on LASA (" << shapes.size() << " shapes, run time " << fmt(r.run_time_s, 1)
-     << " s)\n\n";
-  md << "## Paper protocol (all demos): e_bar of Eq. 3 (mean of square roots, all samples) / "
-        "e_bar* (samples moving at >= 1% of the peak speed) / model size / verifier pass rate "
-        "(16x16 grid, box +50%)\n\n| shape |";
-  for (const auto& m : methods) {
-    md << " " << m << " e_bar | " << m << " e_bar* | " << m << " size | " << m << " stable |";
-  }
-  md << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) md << "---:|---:|---:|---:|";
-  md << "\n";
-  for (const auto& s : shapes) {
-    md << "| " << s << " |";
-    for (const auto& m : methods) {
-      const BenchmarkRow* row = find(r, "paper", s, m);
-      if (row == nullptr) {
-        md << " | | | |";
-        continue;
-      }
-      md << " " << fmt(row->ebar) << " | " << fmt(row->ebar_moving) << " | " << row->size << " | "
-         << fmt(100.0 * row->verified_fraction, 1) << "% |";
-    }
-    md << "\n";
-  }
-  md << "| **mean** |";
-  for (const auto& m : methods) {
-    md << " **" << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar; }))
-       << "** | **"
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_moving; }))
-       << "** | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return double(x.size); }), 1)
-       << " | "
-       << fmt(100.0 *
-                  mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.verified_fraction; }),
-              1)
-       << "% |";
-  }
-  md << "\n\n### Paper protocol, means over shapes\n\n| method | e_bar (mean of roots) | e_bar "
-        "(root of mean) | e_bar* | size | parameters | stable starts | shapes 100% stable | SEA | "
-        "Frechet | DTW / length | train time [s] "
-        "|\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& m : methods) {
-    int all_stable = 0, n = 0;
-    for (const auto& row : r.rows) {
-      if (row.protocol == "paper" && row.method == m) {
-        ++n;
-        all_stable += row.verified_fraction == 1.0 ? 1 : 0;
-      }
-    }
-    md << "| " << m << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar; })) << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_root_of_mean; }))
-       << " | " << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_moving; }))
-       << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return double(x.size); }), 1)
-       << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return double(x.parameters); }), 0)
-       << " | "
-       << fmt(100.0 *
-                  mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.verified_fraction; }),
-              1)
-       << "% | " << all_stable << "/" << n << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.sea; }), 1) << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.frechet; }), 2) << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.dtw_per_length; }), 3)
-       << " | "
-       << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.train_time_s; }), 3)
-       << " |\n";
-  }
-  const double trainer_ebar =
-      mean_of(r, "paper", "BM", [](const BenchmarkRow& x) { return x.ebar_trainer; });
-  if (!std::isnan(trainer_ebar)) {
-    md << "\nBM's own e_bar (training report, on the trainer's aligned and trimmed samples), mean "
-          "over shapes: "
-       << fmt(trainer_ebar) << " (paper, Table I: BM 0.1887, GMR-EM 0.1538, LWPR 0.2013, DMP "
-       << "1.6809).\n";
-  }
-  if (!r.notes.empty()) {
-    md << "\nNotes:\n";
-    for (const auto& n : r.notes) md << "- " << n << "\n";
-  }
-  md << "\n## Train/test protocol (demos 1-4 train, 5-7 test, every second sample)\n\n"
-        "| shape | method | RMSE train | RMSE test | e_dot train | e_dot test | DTWD train | "
-        "DTWD test | size |\n|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& s : shapes) {
-    for (const auto& m : methods) {
-      const BenchmarkRow* row = find(r, "train/test", s, m);
-      if (row == nullptr) continue;
-      md << "| " << s << " | " << m << " | " << fmt(row->rmse_train, 2) << " | "
-         << fmt(row->rmse_test, 2) << " | " << fmt(row->edot_train, 3) << " | "
-         << fmt(row->edot_test, 3) << " | " << fmt(row->dtwd_train, 0) << " | "
-         << fmt(row->dtwd_test, 0) << " | " << row->size << " |\n";
-    }
-  }
-  md << "\n### Train/test protocol, means and medians over shapes (LASA's stored SEDS results over "
-        "26 "
-        "shapes: RMSE 3.58 / 6.34, e_dot 0.066 / 0.099, DTWD 2782 / 3954, K 5.7)\n\n"
-        "| method | RMSE train | RMSE test | e_dot train | e_dot test | DTWD train | DTWD test | "
-        "size |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  const auto stat_rows = [&](const char* label, auto stat) {
-    for (const auto& m : methods) {
-      const std::string p = "train/test";
-      md << "| " << m << " (" << label << ") | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.rmse_train; }), 2) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.rmse_test; }), 2) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.edot_train; }), 3) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.edot_test; }), 3) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_train; }), 0) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_test; }), 0) << " | "
-         << fmt(stat(r, p, m, [](const BenchmarkRow& x) { return double(x.size); }), 1) << " |\n";
-    }
-  };
-  stat_rows("mean", [](const BenchmarkResult& res, const std::string& p, const std::string& m,
-                       auto get) { return mean_of(res, p, m, get); });
-  stat_rows("median", [](const BenchmarkResult& res, const std::string& p, const std::string& m,
-                         auto get) { return median_of(res, p, m, get); });
-  return md.str();
-}
-
-std::string benchmark_csv(const BenchmarkResult& r) {
-  std::ostringstream csv;
-  csv << "protocol,shape,method,size,parameters,train_time_s,ebar,ebar_root_of_mean,ebar_moving,"
-         "ebar_trainer,"
-         "verified_fraction,sea,frechet,dtw_per_length,rmse_train,rmse_test,edot_train,"
-         "edot_test,dtwd_train,dtwd_test\n";
-  csv << std::setprecision(9);
-  auto num = [](double v) { return std::isnan(v) ? std::string() : fmt(v, 9); };
-  for (const auto& row : r.rows) {
-    csv << row.protocol << "," << row.shape << "," << row.method << "," << row.size << ","
-        << row.parameters << "," << num(row.train_time_s) << "," << num(row.ebar) << ","
-        << num(row.ebar_root_of_mean) << "," << num(row.ebar_moving) << "," << num(row.ebar_trainer)
-        << "," << num(row.verified_fraction) << "," << num(row.sea) << "," << num(row.frechet)
-        << "," << num(row.dtw_per_length) << "," << num(row.rmse_train) << "," << num(row.rmse_test)
-        << "," << num(row.edot_train) << "," << num(row.edot_test) << "," << num(row.dtwd_train)
-        << "," << num(row.dtwd_test) << "\n";
-  }
-  return csv.str();
-}
-
-std::string benchmark_summary(const BenchmarkResult& r) {
-  std::ostringstream out;
-  for (const auto& m : methods_of(r)) {
-    out << "paper      " << m << ": e_bar "
-        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar; })) << ", e_bar* "
-        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_moving; }));
-    if (m == "BM") {
-      out << ", trainer's e_bar "
-          << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return x.ebar_trainer; }));
-    }
-    out << ", size "
-        << fmt(mean_of(r, "paper", m, [](const BenchmarkRow& x) { return double(x.size); }), 1)
-        << ", stable starts "
-        << fmt(100.0 * mean_of(r, "paper", m,
-                               [](const BenchmarkRow& x) { return x.verified_fraction; }),
-               1)
-        << "%\n";
-  }
-  for (const auto& m : methods_of(r)) {
-    const std::string p = "train/test";
-    out << "train/test " << m << ": RMSE "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.rmse_train; }), 2) << " / "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.rmse_test; }), 2) << ", e_dot "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.edot_train; }), 3) << " / "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.edot_test; }), 3) << ", DTWD "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_train; }), 0) << " / "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return x.dtwd_test; }), 0) << ", size "
-        << fmt(mean_of(r, p, m, [](const BenchmarkRow& x) { return double(x.size); }), 1) << "\n";
-  }
-  for (const auto& n : r.notes) out << "note: " << n << "\n";
-  out << "run time " << fmt(r.run_time_s, 1) << " s\n";
-  return out.str();
 }
 
 }  // namespace bmds::evaluation

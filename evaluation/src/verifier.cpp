@@ -37,6 +37,12 @@ Box model_box(const model::ModelFile& model) {
   return box;
 }
 
+double default_verify_dt(const model::ModelFile& model) {
+  double fastest = 0.0;
+  for (const auto& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
+  return fastest > 0.0 ? std::min(0.05, 0.1 / fastest) : 0.01;
+}
+
 Box enlarge(const Box& box, double fraction) {
   const Eigen::VectorXd grow = 0.5 * fraction * (box.max - box.min);
   return Box{box.min - grow, box.max + grow};

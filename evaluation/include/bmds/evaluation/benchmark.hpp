@@ -29,8 +29,10 @@ struct BenchmarkOptions {
   BmTrainer bm_trainer;  ///< empty: no BM rows; GMR-EM then uses default_k
   int default_k = 8;     ///< GMR-EM's K when BM gives none (the paper's BM mean)
   int verify_grid = 16;
+  bool verify_bm = true;  ///< also run `bmds verify`'s full check on BM's paper-protocol models
   bool plots = true;
   std::uint64_t seed = 1;
+  std::string command;  ///< how the run was started, for the report's header
 };
 
 /// One method on one shape under one protocol. NaN marks a metric that does not apply.
@@ -47,16 +49,31 @@ struct BenchmarkRow {
   double dtwd_train = 0.0, dtwd_test = 0.0;                                     // train/test
 };
 
+/// `bmds verify`'s check (16x16 and 64x64 grids and 256 random starts over the demos' box +50%,
+/// default step and tolerance) of one BM model of the paper protocol.
+struct BmVerification {
+  std::string shape;
+  bool passed = false;
+  int converged = 0, total = 0, findings = 0;
+  double slowest_s = 0.0;  ///< the slowest converged start
+  std::string slowest_start;
+  double time_s = 0.0;
+};
+
 struct BenchmarkResult {
   std::vector<BenchmarkRow> rows;
+  std::vector<BmVerification> verifications;
   std::vector<std::string> notes;  ///< e.g. "Sine, paper: BM training failed: ..."
-
+  std::string command;
   double run_time_s = 0.0;
 };
 
 BenchmarkResult run_benchmark(const BenchmarkOptions& options);
 
-/// Markdown tables (per shape, plus means) and a CSV with one line per row.
+/// The whole report as Markdown (generated, nothing hand-written: per-shape tables and means,
+/// the means over the shapes that every method has a row for) and a CSV with one line per row.
+/// Both are driven by one list of metrics (benchmark.cpp), so a metric added there appears in
+/// the CSV and in the tables that name it.
 std::string benchmark_markdown(const BenchmarkResult& result);
 std::string benchmark_csv(const BenchmarkResult& result);
 /// One line per method and protocol: the means over shapes.

@@ -25,6 +25,11 @@ Box model_box(const model::ModelFile& model);
 /// Each side grown by fraction/2 of its length (fraction 0.5: 50% larger, same centre).
 Box enlarge(const Box& box, double fraction);
 
+/// The Euler step of `bmds verify` for a BM model: well inside the stability limit of its
+/// fastest local linear model (|1 + dt lambda| < 1 needs dt < 2 / |lambda|, and
+/// rho(A) <= |A|_F): min(0.05, 0.1 / max_k |A^k|_F), 0.01 without dynamics.
+double default_verify_dt(const model::ModelFile& model);
+
 struct VerifyOptions {
   Box box;  ///< starts are drawn from this (already enlarged) box
   Eigen::VectorXd target;
