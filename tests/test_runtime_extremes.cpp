@@ -82,6 +82,20 @@ Counts sweep(const View& model) {
           ++counts.limited_at_overflow;
         }
       }
+      // Per-axis limits (a joint controller's): each |f_i| within its axis' limit.
+      bmds::AxisRateLimits<Scalar, View::Dim> axes;
+      for (int i = 0; i < View::Dim; ++i) axes.max_rate_per_s[i] = Scalar(i + 1);
+      const auto axis_step = bmds::integrate_step(model, xi, Scalar(1e-3), axes);
+      if (axis_step.evaluation.status != bmds::Status::kOk) {
+        REQUIRE(axis_step.evaluation.velocity.isZero(Scalar(0)));
+        REQUIRE(axis_step.next == xi);
+        continue;
+      }
+      for (int i = 0; i < View::Dim; ++i) {
+        INFO("axis " << i);  // the scale limit / |f_i| and the product each round: 2 eps
+        REQUIRE(std::abs(axis_step.evaluation.velocity[i]) <= Scalar(i + 1) * (1 + 2 * eps));
+        REQUIRE(std::isfinite(axis_step.next[i]));
+      }
     }
   }
   return counts;
@@ -124,6 +138,17 @@ TEST_CASE("a step whose next state overflows is refused") {
   }
   CHECK(chain2::integrate_step(chain2::State(0.3, 0.1), 1e-3, std::nan("")).evaluation.status ==
         bmds::Status::kNonFiniteState);
+  // The same with per-axis limits: an overflowing step, and a NaN limit, are refused.
+  bmds::AxisRateLimits<double, 2> axes;
+  if (e.status == bmds::Status::kOk) {
+    const auto step = bmds::integrate_step(chain2::kModel, xi, 1e300, axes);
+    CHECK(step.evaluation.status == bmds::Status::kNonFiniteResult);
+    CHECK(step.next == xi);
+  }
+  axes.max_rate_per_s[1] = std::nan("");
+  const auto refused = bmds::integrate_step(chain2::kModel, chain2::State(0.3, 0.1), 1e-3, axes);
+  CHECK(refused.evaluation.status == bmds::Status::kNonFiniteState);
+  CHECK(refused.next == chain2::State(0.3, 0.1));
 }
 
 TEST_CASE("every state from 1 to the largest finite value: finite velocity or a refusal") {
