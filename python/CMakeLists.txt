@@ -33,7 +33,8 @@ target_compile_definitions(bmds_python PRIVATE BMDS_VERSION_STRING="${PROJECT_VE
 if(BMDS_BUILD_TESTS)
   # pytest on the module of this build; -p no:cacheprovider and PYTHONDONTWRITEBYTECODE keep
   # the source tree clean. The tests that read the LASA dataset run apart and report a skip
-  # (pytest -rs prints SKIPPED) as ctest's skip, never as a pass.
+  # (pytest -rs prints SKIPPED) as ctest's skip, never as a pass; where CI is set they fail
+  # (tests/conftest.py).
   # BMDS_CXX, BMDS_EIGEN_INCLUDE: a test compiles a header the module wrote.
   get_target_property(_eigen Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
   set(_env "PYTHONPATH=$<TARGET_FILE_DIR:bmds_python>;PYTHONDONTWRITEBYTECODE=1;BMDS_EXECUTABLE=$<TARGET_FILE:bmds>;BMDS_SOURCE_DIR=${PROJECT_SOURCE_DIR};BMDS_LASA_DIR_DEFAULT=${BMDS_LASA_DIR};MPLBACKEND=Agg;BMDS_CXX=${CMAKE_CXX_COMPILER};BMDS_EIGEN_INCLUDE=${_eigen}")

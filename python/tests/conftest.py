@@ -39,7 +39,15 @@ def pytest_configure(config):
 
 @pytest.fixture(scope="session")
 def lasa_mat_dir():
-    for root in (os.environ.get("BMDS_LASA_DIR"), os.environ.get("BMDS_LASA_DIR_DEFAULT")):
-        if root and (pathlib.Path(root) / "mat" / "Angle.mat").exists():
-            return pathlib.Path(root) / "mat"
-    pytest.skip("LASA dataset not found (set BMDS_LASA_DIR)")
+    """The rule of evaluation::find_lasa_mat_dir: the first of $BMDS_LASA_DIR and
+    $BMDS_LASA_DIR_DEFAULT that is set names the dataset (its mat/ folder or the folder that
+    holds mat/). Missing, the tests skip; where CI is set they fail (the data is part of CI)."""
+    named = os.environ.get("BMDS_LASA_DIR") or os.environ.get("BMDS_LASA_DIR_DEFAULT") or ""
+    for folder in (pathlib.Path(named) / "mat", pathlib.Path(named)):
+        if named and (folder / "Angle.mat").is_file():
+            return folder
+    where = f"'{named}'" if named else "no folder (BMDS_LASA_DIR unset)"
+    if os.environ.get("CI"):
+        pytest.fail(f"LASA dataset not found in {where}, and CI is set: the dataset belongs "
+                    "to the CI set-up")
+    pytest.skip(f"LASA dataset not found in {where} (set BMDS_LASA_DIR)")
