@@ -48,10 +48,10 @@ set(BMDS_VM_CACHE_DIR "${PROJECT_SOURCE_DIR}/build/vm-cache" CACHE PATH
 # their files).
 add_executable(bmds_katana_demos tools/katana_demos_main.cpp)
 target_link_libraries(bmds_katana_demos
-  PRIVATE bmds::firmware_sim bmds::model CLI11::CLI11 bmds::warnings)
+  PRIVATE bmds::firmware_sim bmds::model bmds::trainer CLI11::CLI11 bmds::warnings)
 add_executable(bmds_katana_sim tools/katana_sim_main.cpp tools/katana_plots.cpp)
 target_link_libraries(bmds_katana_sim
-  PRIVATE bmds::firmware_sim bmds::model CLI11::CLI11 bmds::warnings)
+  PRIVATE bmds::firmware_sim bmds::model bmds::trainer CLI11::CLI11 bmds::warnings)
 
 # Benchmark (not a test): wall-clock jitter of the loop, run by bench/run_jitter_benchmark.sh.
 if(BMDS_BUILD_BENCHMARKS)
@@ -73,7 +73,8 @@ if(BMDS_KATANA_MODEL)
   bm_add_model(TARGET bmds_katana_ds MODEL ${BMDS_KATANA_MODEL} SCALAR double NAME katana_ds)
   add_executable(bmds_katana_sim_generated tools/katana_sim_main.cpp tools/katana_plots.cpp)
   target_link_libraries(bmds_katana_sim_generated
-    PRIVATE bmds::firmware_sim bmds::model bmds_katana_ds CLI11::CLI11 bmds::warnings)
+    PRIVATE bmds::firmware_sim bmds::model bmds::trainer bmds_katana_ds CLI11::CLI11
+            bmds::warnings)
   target_compile_definitions(bmds_katana_sim_generated PRIVATE
     BMDS_KATANA_MODEL_HEADER="katana_ds_model.hpp" BMDS_KATANA_MODEL_NAMESPACE=katana_ds)
 endif()

@@ -265,6 +265,15 @@ endif()
 bmds_add_test(test_lwpr_dmp SOURCES test_lwpr_dmp.cpp LIBS bmds::evaluation)
 bmds_add_test(test_plots_benchmark SOURCES test_plots_benchmark.cpp LIBS bmds::evaluation)
 # The Katana scenario's gnuplot figures (gnuplot is in scripts/setup and in CI).
+# bmds_katana_sim reads its demonstrations as `bmds train` does (trainer::load_demonstrations):
+# a bad field is refused with exit 2 and that reader's message, naming the line and the field.
+add_test(NAME katana_sim_reads_demos_as_bmds_train COMMAND ${CMAKE_COMMAND}
+  -DPROGRAM=$<TARGET_FILE:bmds_katana_sim>
+  "-DARGS=--demos|${CMAKE_CURRENT_SOURCE_DIR}/data/katana_demos_bad_field.csv" -DEXPECTED_CODE=2
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+set_tests_properties(katana_sim_reads_demos_as_bmds_train PROPERTIES
+  PASS_REGULAR_EXPRESSION "katana_demos_bad_field\\.csv:3: field 'x6': not a number"
+  FAIL_REGULAR_EXPRESSION "exit code [0-9]+, expected")
 add_test(NAME katana_sim_plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_sim/check_katana_plots.sh
   $<TARGET_FILE:bmds_katana_demos> $<TARGET_FILE:bmds_katana_sim> ${CMAKE_CURRENT_BINARY_DIR}/katana_plots)
 # `bmds benchmark` end to end on two LASA shapes (symlinked, never copied): tables, numbers,

@@ -5,9 +5,7 @@
 // from the box, limit checks, faults, cycle statistics and bus load.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +18,7 @@
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/random.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
 #include "katana_plots.hpp"
 #include "tool_cli.hpp"
 
@@ -98,38 +97,23 @@ void check_options(const Options& o) {
   throw std::runtime_error(message);
 }
 
-/// First sample of every demo and the common end, from the project CSV (demo,t,x1..x6,...).
+/// First sample of every demo and the last one's end, read as `bmds train` reads the file
+/// (trainer::load_demonstrations: every row checked, errors naming the line and field).
 void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Joints& end) {
-  std::ifstream in(path);
-  if (!in) bad_input(path + ": cannot open");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("demo,t,x1,x2,x3,x4,x5,x6", 0) != 0)
-    bad_input(path + ":1: header must start with demo,t,x1,...,x6");
-  int line_no = 1;
-  std::string last_demo;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string demo, field;
-    std::getline(ss, demo, ',');
-    std::getline(ss, field, ',');  // t
-    Joints q{};
-    for (int j = 0; j < katana::kJoints; ++j) {
-      if (!std::getline(ss, field, ','))
-        bad_input(path + ":" + std::to_string(line_no) + ": missing x" + std::to_string(j + 1));
-      char* e = nullptr;
-      q[static_cast<std::size_t>(j)] = std::strtod(field.c_str(), &e);
-      if (e == field.c_str() || *e != '\0' || !std::isfinite(q[static_cast<std::size_t>(j)]))
-        bad_input(path + ":" + std::to_string(line_no) + ": x" + std::to_string(j + 1) +
-                  " is not a finite number");
-    }
-    if (demo != last_demo) starts.push_back(q);
-    last_demo = demo;
-    end = q;
+  const bmds::trainer::Demonstrations demos =
+      bmds::trainer::load_demonstrations({path}, bmds::trainer::LoadOptions{});
+  if (demos.front().pos.rows() != katana::kJoints) {
+    bad_input(path + ": dimension " + std::to_string(demos.front().pos.rows()) +
+              ", the Katana scenario needs 6 (joint space)");
   }
-  if (starts.empty()) bad_input(path + ": no demonstrations");
+  for (const bmds::trainer::Demonstration& demo : demos) {
+    Joints q{};
+    for (int j = 0; j < katana::kJoints; ++j) q[static_cast<std::size_t>(j)] = demo.pos(j, 0);
+    starts.push_back(q);
+  }
+  const Eigen::MatrixXd& last = demos.back().pos;
+  for (int j = 0; j < katana::kJoints; ++j)
+    end[static_cast<std::size_t>(j)] = last(j, last.cols() - 1);
 }
 
 struct RunResult {
