@@ -5,15 +5,23 @@ include(Catch)
 add_library(bmds_catch_main OBJECT catch_main.cpp)
 target_link_libraries(bmds_catch_main PUBLIC Catch2::Catch2)
 
-# Tests that need the LASA dataset find it here (or in $BMDS_LASA_DIR) and skip clearly
-# when it is absent.
+# Tests that need the LASA dataset find it here (or in $BMDS_LASA_DIR; the rule is
+# evaluation::find_lasa_mat_dir). Without it they print the skip marker, which ctest reports as
+# skipped; where CI is set they fail instead (tests/support/lasa.hpp).
 set(BMDS_TEST_ENV "BMDS_LASA_DIR_DEFAULT=${BMDS_LASA_DIR}")
+set(BMDS_TEST_SKIP_MARKER "BMDS_TEST_SKIPPED")
 
 function(bmds_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE bmds_catch_main ${ARG_LIBS} bmds::warnings)
-  catch_discover_tests(${name} PROPERTIES ENVIRONMENT "${BMDS_TEST_ENV}" LABELS "${ARG_LABELS}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE BMDS_TEST_SKIP_MARKER="${BMDS_TEST_SKIP_MARKER}")
+  set(_properties ENVIRONMENT "${BMDS_TEST_ENV}" SKIP_REGULAR_EXPRESSION "${BMDS_TEST_SKIP_MARKER}")
+  if(ARG_LABELS)
+    list(APPEND _properties LABELS "${ARG_LABELS}")
+  endif()
+  catch_discover_tests(${name} PROPERTIES ${_properties})
 endfunction()
 
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
@@ -25,7 +33,7 @@ target_compile_definitions(test_smooth_field PRIVATE BMDS_TEST_DATA_DIR="${CMAKE
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 bmds_add_test(test_load_demonstrations SOURCES test_load_demonstrations.cpp
-  LIBS bmds::trainer PkgConfig::MATIO)
+  LIBS bmds::trainer bmds::evaluation PkgConfig::MATIO)
 
 # Hostile .mat files: written byte by byte (support/mat5_writer.hpp) and by libmatio.
 find_package(ZLIB REQUIRED)
@@ -38,7 +46,7 @@ target_include_directories(test_train_example PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 bmds_add_test(test_train_repair SOURCES test_train_repair.cpp LIBS bmds::trainer)
 target_include_directories(test_train_repair PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_certificate SOURCES test_train_certificate.cpp LIBS bmds::trainer)
-bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer LABELS lasa)
+bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer bmds::evaluation LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::model)
 
@@ -210,7 +218,7 @@ bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp L
 bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp
   support/allocation_counter.cpp LIBS bmds::firmware_sim)
-target_include_directories(test_can_no_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(test_can_no_alloc PRIVATE ${BMDS_GOLDEN_DIR})
 # Replacing the global operator new/delete on top of malloc/free is what that test is about.
 target_compile_options(test_can_no_alloc PRIVATE -Wno-mismatched-new-delete)
 # The `vcan` test: real SocketCAN on Debian's kernel inside qemu (firmware_sim/vm/), one boot for
@@ -225,6 +233,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 endif()
 bmds_add_test(test_can_katana_task SOURCES firmware_sim/test_can_katana_task.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_model_field SOURCES firmware_sim/test_can_model_field.cpp LIBS bmds::firmware_sim)
+target_include_directories(test_can_model_field PRIVATE ${BMDS_GOLDEN_DIR})
 bmds_add_test(test_can_katana_scenario SOURCES firmware_sim/test_can_katana_scenario.cpp LIBS bmds::firmware_sim bmds::trainer)
 bmds_add_test(test_can_hoap3_drawing SOURCES firmware_sim/test_can_hoap3_drawing.cpp LIBS bmds::firmware_sim bmds::trainer)
 bmds_add_test(test_can_dbc SOURCES firmware_sim/test_can_dbc.cpp LIBS bmds::firmware_sim)
@@ -244,14 +253,30 @@ if(TARGET bmds)
     COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 32)
   set_tests_properties(bmds_verify_flags_spurious_attractor PROPERTIES
     PASS_REGULAR_EXPRESSION "FAIL spurious attractor at \\(-4\\.99")
-  # ... and says so in its exit code (1; WILL_FAIL: any non-zero status passes).
-  add_test(NAME bmds_verify_exits_nonzero_on_failure
-    COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 0)
-  set_tests_properties(bmds_verify_exits_nonzero_on_failure PROPERTIES WILL_FAIL TRUE)
+  # ... and says so in its exit code: exactly 1 (2 is bad input or usage).
+  set(_exit ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+  set(_spurious ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json)
+  add_test(NAME bmds_verify_exits_1_on_failure COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:bmds>
+    "-DARGS=verify|${_spurious}|--fine-grid|0|--random|0" -DEXPECTED_CODE=1 -P ${_exit})
+  # Control: a usage error (exit 2) must not pass for that exit code 1.
+  add_test(NAME bmds_verify_exit_check_refuses_usage_error COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:bmds> "-DARGS=verify|${_spurious}|--no-such-option" -DEXPECTED_CODE=1
+    -P ${_exit})
+  set_tests_properties(bmds_verify_exit_check_refuses_usage_error PROPERTIES
+    PASS_REGULAR_EXPRESSION "exit code 2, expected 1")
 endif()
 bmds_add_test(test_lwpr_dmp SOURCES test_lwpr_dmp.cpp LIBS bmds::evaluation)
 bmds_add_test(test_plots_benchmark SOURCES test_plots_benchmark.cpp LIBS bmds::evaluation)
 # The Katana scenario's gnuplot figures (gnuplot is in scripts/setup and in CI).
+# bmds_katana_sim reads its demonstrations as `bmds train` does (trainer::load_demonstrations):
+# a bad field is refused with exit 2 and that reader's message, naming the line and the field.
+add_test(NAME katana_sim_reads_demos_as_bmds_train COMMAND ${CMAKE_COMMAND}
+  -DPROGRAM=$<TARGET_FILE:bmds_katana_sim>
+  "-DARGS=--demos|${CMAKE_CURRENT_SOURCE_DIR}/data/katana_demos_bad_field.csv" -DEXPECTED_CODE=2
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+set_tests_properties(katana_sim_reads_demos_as_bmds_train PROPERTIES
+  PASS_REGULAR_EXPRESSION "katana_demos_bad_field\\.csv:3: field 'x6': not a number"
+  FAIL_REGULAR_EXPRESSION "exit code [0-9]+, expected")
 add_test(NAME katana_sim_plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_sim/check_katana_plots.sh
   $<TARGET_FILE:bmds_katana_demos> $<TARGET_FILE:bmds_katana_sim> ${CMAKE_CURRENT_BINARY_DIR}/katana_plots)
 # `bmds benchmark` end to end on two LASA shapes (symlinked, never copied): tables, numbers,
@@ -260,11 +285,11 @@ add_test(NAME katana_sim_plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_sim/
 # baseline, code that test_plots_benchmark and the unit tests already run under the sanitizers.
 if(TARGET bmds AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   add_test(NAME bmds_benchmark_end_to_end COMMAND ${CMAKE_COMMAND}
-    -DBMDS=$<TARGET_FILE:bmds> -DLASA_DIR=${BMDS_LASA_DIR} "-DSHAPES=Sine;Worm"
+    -DBMDS=$<TARGET_FILE:bmds> "-DSHAPES=Sine;Worm" -DSKIP_MARKER=${BMDS_TEST_SKIP_MARKER}
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/benchmark_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_benchmark_cli.cmake)
   # COST: ctest -j starts the longest tests first (a clean checkout has no timings of its own).
   set_tests_properties(bmds_benchmark_end_to_end PROPERTIES LABELS lasa TIMEOUT 300 COST 80
-                       SKIP_REGULAR_EXPRESSION "LASA dataset not found")
+                       ENVIRONMENT "${BMDS_TEST_ENV}" SKIP_REGULAR_EXPRESSION "${BMDS_TEST_SKIP_MARKER}")
 endif()
 # Formatting: every tracked C/C++ source of ours matches the committed .clang-format.
 find_program(BMDS_CLANG_FORMAT NAMES clang-format-14 clang-format)

@@ -39,29 +39,19 @@ struct VerifyArgs {
 // Bounds the work per start (and its recorded path): 10^7 steps of a K = 10 model are ~10 s.
 constexpr double kMaxStepsPerStart = 1e7;
 
-// Euler with a step well inside the stability limit of the fastest local linear model
-// (|1 + dt lambda| < 1 needs dt < 2 / |lambda|; rho(A) <= |A|_F).
-double default_dt(const model::ModelFile& model) {
-  double fastest = 0.0;
-  for (const auto& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
-  return fastest > 0.0 ? std::min(0.05, 0.1 / fastest) : 0.01;
-}
-
 int run_verify(const VerifyArgs& args) {
   const model::ModelFile file = model::read_model_file(args.model);
   const evaluation::BmModel model(file);
   trainer::Demonstrations demos;
   if (!args.lasa_shape.empty()) {
-    std::string dir = args.lasa_dir;
-    if (dir.empty()) {
-      const auto found = evaluation::find_lasa_mat_dir();
-      if (!found)
-        throw model::InputError("--lasa-shape", 0, "",
-                                "LASA folder not found: give --lasa-dir or set BMDS_LASA_DIR");
-      dir = *found;
+    const auto dir = evaluation::find_lasa_mat_dir(args.lasa_dir);
+    if (!dir) {
+      throw model::InputError(args.lasa_dir.empty() ? "$BMDS_LASA_DIR" : args.lasa_dir, 0,
+                              "--lasa-dir",
+                              "LASA dataset not found (give --lasa-dir or set BMDS_LASA_DIR)");
     }
     demos = evaluation::read_lasa_mat(
-        (std::filesystem::path(dir) / (args.lasa_shape + ".mat")).string());
+        (std::filesystem::path(*dir) / (args.lasa_shape + ".mat")).string());
   }
   if (!args.demos.empty()) {  // .mat or .csv, as `bmds train` reads them
     const auto more = trainer::load_demonstrations(args.demos, trainer::LoadOptions{});
@@ -77,7 +67,7 @@ int run_verify(const VerifyArgs& args) {
   o.box = evaluation::enlarge(
       demos.empty() ? evaluation::model_box(file) : evaluation::demos_box(demos), args.enlarge);
   o.target = file.target;
-  o.dt_s = args.dt_given->count() > 0 ? args.dt_s : default_dt(file);
+  o.dt_s = args.dt_given->count() > 0 ? args.dt_s : evaluation::default_verify_dt(file);
   o.time_limit_s = args.time_limit_s;
   if (o.time_limit_s / o.dt_s > kMaxStepsPerStart) {
     throw model::InputError("options", 0, "--time-limit",
@@ -111,7 +101,8 @@ void add_verify_command(CLI::App& app, Commands& commands) {
   cmd->add_option("model", args->model, "model file (bmds-model JSON)")->required();
   cmd->add_option("--demos", args->demos, "demonstration files (.mat, .csv) giving the box");
   cmd->add_option("--lasa-shape", args->lasa_shape, "LASA shape name giving the box (e.g. GShape)");
-  cmd->add_option("--lasa-dir", args->lasa_dir, "LASA mat/ folder (default: $BMDS_LASA_DIR)");
+  cmd->add_option("--lasa-dir", args->lasa_dir,
+                  "LASA folder (the mat/ folder or its parent; default: $BMDS_LASA_DIR)");
   cmd->add_option("--enlarge", args->enlarge, "box growth, fraction of its size")
       ->check(finite_in(0.0, 10.0))
       ->capture_default_str();

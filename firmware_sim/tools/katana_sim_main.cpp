@@ -5,21 +5,20 @@
 // from the box, limit checks, faults, cycle statistics and bus load.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/katana_task.hpp"
-#include "bmds/firmware_sim/velocity_fields.hpp"
+#include "bmds/firmware_sim/linear_attractor.hpp"
 #include "bmds/firmware_sim/virtual_rig.hpp"
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/random.hpp"
+#include "bmds/trainer/load_demonstrations.hpp"
 #include "katana_plots.hpp"
 #include "tool_cli.hpp"
 
@@ -98,38 +97,23 @@ void check_options(const Options& o) {
   throw std::runtime_error(message);
 }
 
-/// First sample of every demo and the common end, from the project CSV (demo,t,x1..x6,...).
+/// First sample of every demo and the last one's end, read as `bmds train` reads the file
+/// (trainer::load_demonstrations: every row checked, errors naming the line and field).
 void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Joints& end) {
-  std::ifstream in(path);
-  if (!in) bad_input(path + ": cannot open");
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("demo,t,x1,x2,x3,x4,x5,x6", 0) != 0)
-    bad_input(path + ":1: header must start with demo,t,x1,...,x6");
-  int line_no = 1;
-  std::string last_demo;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string demo, field;
-    std::getline(ss, demo, ',');
-    std::getline(ss, field, ',');  // t
-    Joints q{};
-    for (int j = 0; j < katana::kJoints; ++j) {
-      if (!std::getline(ss, field, ','))
-        bad_input(path + ":" + std::to_string(line_no) + ": missing x" + std::to_string(j + 1));
-      char* e = nullptr;
-      q[static_cast<std::size_t>(j)] = std::strtod(field.c_str(), &e);
-      if (e == field.c_str() || *e != '\0' || !std::isfinite(q[static_cast<std::size_t>(j)]))
-        bad_input(path + ":" + std::to_string(line_no) + ": x" + std::to_string(j + 1) +
-                  " is not a finite number");
-    }
-    if (demo != last_demo) starts.push_back(q);
-    last_demo = demo;
-    end = q;
+  const bmds::trainer::Demonstrations demos =
+      bmds::trainer::load_demonstrations({path}, bmds::trainer::LoadOptions{});
+  if (demos.front().pos.rows() != katana::kJoints) {
+    bad_input(path + ": dimension " + std::to_string(demos.front().pos.rows()) +
+              ", the Katana scenario needs 6 (joint space)");
   }
-  if (starts.empty()) bad_input(path + ": no demonstrations");
+  for (const bmds::trainer::Demonstration& demo : demos) {
+    Joints q{};
+    for (int j = 0; j < katana::kJoints; ++j) q[static_cast<std::size_t>(j)] = demo.pos(j, 0);
+    starts.push_back(q);
+  }
+  const Eigen::MatrixXd& last = demos.back().pos;
+  for (int j = 0; j < katana::kJoints; ++j)
+    end[static_cast<std::size_t>(j)] = last(j, last.cols() - 1);
 }
 
 struct RunResult {
@@ -140,8 +124,8 @@ struct RunResult {
   std::string fault;
 };
 
-template <typename Field>
-RunResult run_one(const Field& field, const Joints& start, const katana::Task& task,
+template <typename View>
+RunResult run_one(const View& model, const Joints& start, const katana::Task& task,
                   const Options& o, bool keep_trace, std::string* trace_text, std::string* paths,
                   katana::PlotData* plot, int run_index) {
   ServoParams servos[katana::kJoints];
@@ -151,7 +135,7 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
   options.seed = o.seed;
   const double duration_s = o.duration_s;
   options.trace_capacity = keep_trace ? static_cast<std::size_t>(duration_s * 14000) : 0;
-  VirtualRig<katana::kJoints, Field> rig(options, servos, controller_config(katana::kArm), field);
+  VirtualRig<katana::kJoints, View> rig(options, servos, controller_config(katana::kArm), model);
   if (!o.push.empty()) {
     const int joint = static_cast<int>(o.push[0]);
     rig.add_push(joint - 1, ExternalPush{static_cast<std::uint64_t>(o.push[1] * 1e6), o.push[2], 0,
@@ -217,8 +201,8 @@ RunResult run_one(const Field& field, const Joints& start, const katana::Task& t
   return r;
 }
 
-template <typename Field>
-int run_all(const Field& field, const std::vector<Joints>& starts, int demo_count,
+template <typename View>
+int run_all(const View& model, const std::vector<Joints>& starts, int demo_count,
             const katana::Task& task, const Options& o) {
   const double clearance_required = o.clearance_m;
   std::string trace_text, paths = "run,t,x,y,z,clearance\n";
@@ -232,7 +216,7 @@ int run_all(const Field& field, const std::vector<Joints>& starts, int demo_coun
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const bool first = i == 0;
     const RunResult r =
-        run_one(field, starts[i], task, o, first && !o.trace.empty(), &trace_text,
+        run_one(model, starts[i], task, o, first && !o.trace.empty(), &trace_text,
                 o.paths.empty() ? nullptr : &paths, plot_ptr, static_cast<int>(i + 1));
     const bool ok = r.converged && r.min_clearance_m >= clearance_required && r.violations == 0 &&
                     r.fault.empty();
@@ -283,7 +267,28 @@ std::vector<Joints> all_starts(const std::vector<Joints>& demo_starts, const Opt
   return starts;
 }
 
-/// Runs the scenario with the field --model names.
+/// Runs a model file's packed arrays through a fixed-dimension view of capacity MaxK (the
+/// evaluator's per-call log-density scratch on the stack; a generated header sizes it exactly).
+template <int MaxK>
+int run_packed(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
+               int demo_count, const katana::Task& task, const Options& o) {
+  using View = bmds::ModelView<double, katana::kJoints, MaxK>;
+  const View view = bmds::view_as<View>(packed.view());
+  return run_all(view, starts, demo_count, task, o);
+}
+
+/// The smallest of a few capacities that holds the model's K: 16 Gaussians take 128 B of stack
+/// per call in the 1 kHz loop, where the trainer's capacity of 2,048 would take 16 KB.
+int run_sized(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
+              int demo_count, const katana::Task& task, const Options& o) {
+  const int k = packed.num_gaussians;
+  if (k <= 16) return run_packed<16>(packed, starts, demo_count, task, o);
+  if (k <= 64) return run_packed<64>(packed, starts, demo_count, task, o);
+  if (k <= 256) return run_packed<256>(packed, starts, demo_count, task, o);
+  return run_packed<bmds::model::kPackedMaxK>(packed, starts, demo_count, task, o);
+}
+
+/// Runs the scenario with the model --model names (none: a linear attractor to the demos' end).
 int run_scenario(const Options& o) {
   std::vector<Joints> demo_starts;
   Joints end{};
@@ -299,9 +304,7 @@ int run_scenario(const Options& o) {
     static_assert(generated::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
     std::printf("generated model %s: %d Gaussians\n", generated::kModelSha256,
                 generated::kNumGaussians);
-    ModelViewField<generated::View> field;
-    field.view = &generated::kModel;
-    return run_all(field, starts, demo_count, task, o);
+    return run_all(generated::kModel, starts, demo_count, task, o);
 #else
     bad_input(
         "--model generated: this build has no generated header (configure with "
@@ -314,20 +317,12 @@ int run_scenario(const Options& o) {
       bad_input(o.model + ": dim is " + std::to_string(model.dim) +
                 ", the Katana scenario needs 6 (joint space)");
     const bmds::model::PackedModel packed = bmds::model::pack_model(model);
-    // A fixed-dimension view over the packed arrays: the same arithmetic as the trainer's
-    // dynamic view, with the fixed-size vectors a generated header has.
-    using KatanaView = bmds::ModelView<double, katana::kJoints, bmds::model::kPackedMaxK>;
-    const KatanaView view = bmds::view_as<KatanaView>(packed.view());
-    std::printf("model %s: %d Gaussians\n", o.model.c_str(), view.num_gaussians);
-    ModelViewField<KatanaView> field;
-    field.view = &view;
-    return run_all(field, starts, demo_count, task, o);
+    std::printf("model %s: %d Gaussians\n", o.model.c_str(), packed.num_gaussians);
+    return run_sized(packed, starts, demo_count, task, o);
   }
-  LinearAttractorField<katana::kJoints> field;
-  for (int j = 0; j < katana::kJoints; ++j) field.target_rad[j] = end[static_cast<std::size_t>(j)];
-  field.gain_per_s = 1.5;
+  const LinearAttractorModel<katana::kJoints> attractor(end.data(), 1.5);
   std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
-  return run_all(field, starts, demo_count, task, o);
+  return run_all(attractor, starts, demo_count, task, o);
 }
 
 }  // namespace

@@ -10,8 +10,7 @@ int main(int argc, char** argv) {
   if (argc != 2) return 2;
   try {
     const bmds::model::ModelFile file = bmds::model::read_model_file(argv[1]);
-    const bmds::model::PackedModel packed =
-        bmds::model::pack_model(file.target, file.gaussians, file.delta);
+    const bmds::model::PackedModel packed = bmds::model::pack_model(file);
     bmds::StateVector<double, Eigen::Dynamic> xi(file.dim);
     for (int i = 0; i < file.dim; ++i) xi[i] = file.target[i];
     const auto e = bmds::evaluate(packed.view(), xi);
