@@ -55,7 +55,8 @@ struct CorruptibleAttractor {
   double target[katana::kJoints] = {}, mu[katana::kJoints] = {},
          inv_chol[katana::kJoints * katana::kJoints] = {}, log_norm[1] = {},
          a[katana::kJoints * katana::kJoints] = {}, b[katana::kJoints] = {},
-         normal[katana::kJoints] = {1.0};
+         normal[katana::kJoints] = {1.0}, plane_slope[1] = {};
+  int parent[1] = {-1}, first_child[1] = {-1}, next_sibling[1] = {-1};
   CorruptibleAttractor() {
     for (int j = 0; j < katana::kJoints; ++j) {
       target[j] = kTarget[j];
@@ -64,7 +65,23 @@ struct CorruptibleAttractor {
     }
   }
   bmds::ModelView<double, katana::kJoints, 1> view() const {
-    return {katana::kJoints, 1, target, mu, inv_chol, log_norm, a, b, normal, -1e300};
+    return {katana::kJoints,
+            1,
+            target,
+            mu,
+            inv_chol,
+            log_norm,
+            a,
+            b,
+            normal,
+            -1e300,
+            parent,
+            first_child,
+            next_sibling,
+            bmds::FieldForm::kPaper,
+            0.0,
+            plane_slope,
+            0.0};
   }
 };
 

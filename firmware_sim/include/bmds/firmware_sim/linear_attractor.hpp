@@ -42,13 +42,29 @@ class LinearAttractorModel : public ModelView<double, N, 1> {
  private:
   struct Data {
     double target[N] = {}, mu[N] = {}, inv_chol[N * N] = {}, log_norm[1] = {}, a[N * N] = {},
-           b[N] = {}, normal[N] = {};
+           b[N] = {}, normal[N] = {}, plane_slope[1] = {};
+    int parent[1] = {-1}, first_child[1] = {-1}, next_sibling[1] = {-1};  // G^1 alone
   };
 
   void point_to_data() noexcept {
     View& view = *this;
-    view = View{N,       1,       data_.target, data_.mu, data_.inv_chol, data_.log_norm,
-                data_.a, data_.b, data_.normal, -1e300};  // D: everywhere
+    view = View{N,
+                1,
+                data_.target,
+                data_.mu,
+                data_.inv_chol,
+                data_.log_norm,
+                data_.a,
+                data_.b,
+                data_.normal,
+                -1e300,  // D: everywhere
+                data_.parent,
+                data_.first_child,
+                data_.next_sibling,
+                FieldForm::kPaper,
+                0.0,
+                data_.plane_slope,
+                0.0};
   }
 
   Data data_;
