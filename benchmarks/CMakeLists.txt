@@ -55,7 +55,9 @@ add_executable(bench_evaluate_fast bench_evaluate.cpp
   ${PROJECT_SOURCE_DIR}/tests/support/allocation_counter.cpp ${_fast_objects}
   ${PROJECT_SOURCE_DIR}/model/src/model_file.cpp
   ${PROJECT_SOURCE_DIR}/model/src/atomic_write.cpp
-  ${PROJECT_SOURCE_DIR}/model/src/packed_model.cpp)
+  ${PROJECT_SOURCE_DIR}/model/src/packed_model.cpp
+  ${PROJECT_SOURCE_DIR}/model/src/printable.cpp
+  ${PROJECT_SOURCE_DIR}/model/src/read_file.cpp)
 target_include_directories(bench_evaluate_fast PRIVATE ${PROJECT_SOURCE_DIR}/model/include)
 target_link_libraries(bench_evaluate_fast PRIVATE bmds::runtime nlohmann_json::nlohmann_json
                       benchmark::benchmark)

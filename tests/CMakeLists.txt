@@ -164,14 +164,14 @@ if(TARGET bmds)
     -DOUT=${_out}/bad.hpp -DNAME=bad -DSCALAR=double
     "-DEXPECT_ERROR=bad_sigma_d2_k8.json: field 'gaussians\\[3\\].sigma': not positive definite"
     -P ${_cli})
-  add_test(NAME codegen_cli_strict_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
+  add_test(NAME codegen_cli_refuses_uncertified_model COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
-    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--strict
-    "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails"
+    -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double
+    "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails.*refused: the model's stability certificate does not hold"
     -P ${_cli})
-  add_test(NAME codegen_cli_warns_on_sampled_violations COMMAND ${CMAKE_COMMAND}
+  add_test(NAME codegen_cli_allow_uncertified_warns COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
-    -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double
+    -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--allow-uncertified
     "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
   # A model file whose training certificate does not hold is refused unless allowed; the
   # same file stating that it holds is generated (the control).
@@ -197,8 +197,33 @@ if(TARGET bmds)
     -DOUT=${_out}/malformed_certificate.hpp -DNAME=chain2 -DSCALAR=double
     "-DCERTIFICATE={\"holds\": \"yes\"}"
     "-DEXPECT_ERROR=field 'report.certificate.holds': must be true or false" -P ${_cli})
+@@MAIN-END@@
+  # --name: each name either refused with a clear message or compiling after every standard
+  # header (C++17 and GNU++17); and the reserved list covers this compiler's headers.
+  set(_reserved_dir ${PROJECT_SOURCE_DIR}/codegen/reserved_names)
+  set(_row6_names exp errno NULL EOF M_PI INT_MAX size_t FILE stdin printf malloc sqrt abs index
+                  y0 j1 linux unix typeof stdout stderr assert offsetof SIZE_MAX int8_t uint64_t
+                  time clock signal raise div exit fabs log pow floor std bmds Eigen tm)
+  add_test(NAME codegen_names_compile_or_are_refused COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
+    -DCXX=${CMAKE_CXX_COMPILER} -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include
+    -DEIGEN_INCLUDE=${EIGEN3_INCLUDE_DIR} -DHEADERS=${_reserved_dir}/standard_headers.txt
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/model_names "-DNAMES=${_row6_names}"
+    "-DGOOD=angle;sine;Scalar;View;State;evaluate;vector;chrono;my_robot_v2"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_model_names.cmake)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")  # a check of the sources, as clang-format's
+    add_executable(check_model_names support/check_model_names.cpp)
+    target_link_libraries(check_model_names PRIVATE bmds::codegen bmds::warnings)
+    add_test(NAME codegen_reserved_names_cover_this_compiler COMMAND ${CMAKE_COMMAND}
+      -DFIND=${_reserved_dir}/find_reserved_names.sh -DCXX=${CMAKE_CXX_COMPILER}
+      -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/runtime/include -DEIGEN_INCLUDE=${EIGEN3_INCLUDE_DIR}
+      -DCHECKER=$<TARGET_FILE:check_model_names> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/reserved_names
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_reserved_names.cmake)
+  endif()
+
   # The tool against hostile input, as a user runs it (memory and CPU time bounded).
-  bmds_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS ZLIB::ZLIB)
+  find_package(nlohmann_json 3 REQUIRED)
+  bmds_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS ZLIB::ZLIB nlohmann_json::nlohmann_json)
   target_include_directories(test_hostile_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_hostile_cli PRIVATE BMDS_EXECUTABLE="$<TARGET_FILE:bmds>"
                                                       BMDS_TEST_DATA_DIR="${BMDS_TEST_DATA_DIR}")
@@ -207,7 +232,7 @@ if(TARGET bmds)
   add_test(NAME codegen_cli_refuses_bad_name COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
     -DOUT=${_out}/badname.hpp -DNAME=namespace -DSCALAR=double
-    "-DEXPECT_ERROR=not a C\\+\\+ identifier" -P ${_cli})
+    "-DEXPECT_ERROR=cannot name the model.s namespace: a C\\+\\+ keyword" -P ${_cli})
 endif()
 
 bmds_add_test(test_can_protocol SOURCES firmware_sim/test_can_protocol.cpp LIBS bmds::firmware_sim)

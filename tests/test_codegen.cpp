@@ -205,11 +205,9 @@ namespace {
 
 // Expects validate_model to refuse, naming the file and the field.
 void expect_refused(const bmds::model::ModelFile& model, const std::string& field,
-                    const std::string& words, bool strict = false) {
+                    const std::string& words) {
   try {
-    bmds::model::ValidationOptions options;
-    options.strict = strict;
-    bmds::model::validate_model(model, "bad.json", options);
+    bmds::model::validate_model(model, "bad.json");
     FAIL("validate_model accepted a bad model (" << field << ")");
   } catch (const bmds::model::InputError& e) {
     INFO(e.what());
@@ -268,14 +266,18 @@ TEST_CASE("validation accepts the chain fixtures and refuses each kind of bad mo
   m.alpha = 1.5;
   expect_refused(m, "alpha", "(0, 1]");
 
-  // A model that is well formed but unstable fails the sampled checks: reported, and refused
-  // in strict mode.
+  // A model that is well formed but unstable fails the sampled checks: its certificate does
+  // not hold, so it is refused unless the caller asks for the report only.
   const auto unstable = bmds::test::make_random_model(3, 6, 3);
-  const auto lenient = bmds::model::validate_model(unstable, "bad.json");
+  bmds::model::ValidationOptions report_only;
+  report_only.require_certificate = false;
+  const auto lenient = bmds::model::validate_model(unstable, "bad.json", report_only);
   CHECK(lenient.condition_b_failures > 0);
   CHECK(lenient.sampled_summary.find("condition (b)") != std::string::npos);
+  CHECK(lenient.certificate_problem == lenient.sampled_summary);
   CHECK(report.condition_b_failures == 0);
   CHECK(report.condition_c_failures == 0);
   CHECK(report.sampled_summary.empty());
-  expect_refused(unstable, "gaussians", "condition (b)", true);
+  CHECK(report.certificate_problem.empty());
+  expect_refused(unstable, "gaussians", "condition (b)");
 }

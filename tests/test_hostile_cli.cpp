@@ -11,7 +11,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/mat5_writer.hpp"
@@ -341,4 +344,116 @@ TEST_CASE("a demo longer than the sample limit is refused on the line that excee
   const std::string csv = dir.write("long.csv", text);
   require_refusal(run_bmds({"train", csv, "--dt", "0.01", "-o", dir.file("m.json")}),
                   {csv + ":100002", "more than 100000 samples"});
+}
+
+namespace {
+
+// example_trained.json (a model the trainer wrote, whose certificate holds) edited by `edit`.
+std::string edited_model(const TempDir& dir, const std::string& name,
+                         const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json doc = nlohmann::json::parse(bmds::test::slurp(example_model()));
+  edit(doc);
+  return dir.write(name, doc.dump(1));
+}
+
+}  // namespace
+
+TEST_CASE("an endless stream or a huge document as a model file stops at a limit") {
+  TempDir dir;
+  fs::create_symlink("/dev/zero", dir.file("zero.json"));
+  require_refusal(
+      run_bmds({"codegen", dir.file("zero.json"), "-o", dir.file("z.hpp"), "--name", "z"}),
+      {"zero.json", "larger than the limit of 64 MiB"});
+  require_refusal(run_bmds({"verify", dir.file("zero.json")}),
+                  {"zero.json", "larger than the limit"});
+  // 80 MB of valid JSON: refused by its size before it is read.
+  std::string big = bmds::test::slurp(example_model());
+  big.insert(big.find('{') + 1, "\"padding\": \"" + std::string(80u << 20, 'x') + "\",");
+  const std::string big_path = dir.write("big.json", big);
+  big = std::string();
+  require_refusal(run_bmds({"codegen", big_path, "-o", dir.file("b.hpp"), "--name", "b"}),
+                  {"big.json", "larger than the limit"});
+  // 40 MB within the size limit, but 20 million values: refused before the document is built.
+  std::string many = bmds::test::slurp(example_model());
+  std::string zeros = "\"padding\": [0";
+  zeros.reserve(40u << 20);
+  for (int i = 0; i < 20000000; ++i) zeros += ",0";
+  many.insert(many.find('{') + 1, zeros + "],");
+  const std::string many_path = dir.write("many.json", many);
+  require_refusal(run_bmds({"codegen", many_path, "-o", dir.file("m.hpp"), "--name", "m"}),
+                  {"many.json", "more than 2097152 JSON values"});
+  // Nested 100,000 deep (destroying such a document would recurse that deep).
+  const std::string deep_path = dir.write(
+      "deep.json", "{\"report\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+  require_refusal(run_bmds({"verify", deep_path}), {"deep.json", "nested deeper than 64"});
+}
+
+TEST_CASE("integers in a model file are range-checked before they are narrowed") {
+  TempDir dir;
+  const std::string dim = dir.write("dim.json", [] {
+    std::string text = bmds::test::slurp(example_model());
+    text.replace(text.find("\"dim\": 2"), 8, "\"dim\": 4294967298");
+    return text;
+  }());
+  require_refusal(run_bmds({"codegen", dim, "-o", dir.file("d.hpp"), "--name", "d"}),
+                  {"dim.json: field 'dim'", "out of range: 4294967298"});
+  const std::string version = dir.write("version.json", [] {
+    std::string text = bmds::test::slurp(example_model());
+    text.replace(text.find("\"version\": 1"), 12, "\"version\": 4294967297");
+    return text;
+  }());
+  require_refusal(run_bmds({"verify", version}),
+                  {"version.json: field 'version'", "out of range: 4294967297"});
+  CHECK_FALSE(fs::exists(dir.file("d.hpp")));
+}
+
+TEST_CASE("a model whose certificate fails is refused by codegen unless the user insists") {
+  TempDir dir;
+  // delta = 5e-324: D becomes (nearly) the whole space and the dynamics there cycle.
+  const std::string tiny =
+      edited_model(dir, "tiny_delta.json", [](nlohmann::json& m) { m["delta"] = 5e-324; });
+  const std::string out = dir.file("tiny.hpp");
+  require_refusal(run_bmds({"codegen", tiny, "-o", out, "--name", "tiny"}),
+                  {"tiny_delta.json", "certificate does not hold", "--allow-uncertified"});
+  CHECK_FALSE(fs::exists(out));
+  const ProgramResult insisted =
+      run_bmds({"codegen", tiny, "-o", out, "--name", "tiny", "--allow-uncertified"});
+  CHECK(insisted.exit_code == 0);
+  CHECK(insisted.err.find("warning") != std::string::npos);
+  CHECK(fs::exists(out));
+  // A training report that states a failed validation is refused as well.
+  const std::string stated = edited_model(
+      dir, "stated.json", [](nlohmann::json& m) { m["report"]["validation"]["b"]["failed"] = 3; });
+  require_refusal(run_bmds({"codegen", stated, "-o", dir.file("s.hpp"), "--name", "s"}),
+                  {"field 'report.validation.b.failed'", "3 of", "certificate does not hold"});
+  // The unedited model is certified: the control that the refusals above are about the edits.
+  const ProgramResult control =
+      run_bmds({"codegen", example_model(), "-o", dir.file("ok.hpp"), "--name", "ok"});
+  INFO(control.err);
+  CHECK(control.exit_code == 0);
+  // verify runs the same validator: the failed certificate is a failed check (exit 1).
+  const ProgramResult verified = run_bmds({"verify", tiny, "--fine-grid", "0", "--random", "16"});
+  CHECK(verified.exit_code == 1);
+  CHECK(verified.out.find("FAIL certificate") != std::string::npos);
+}
+
+TEST_CASE("verify refuses every model that codegen refuses as malformed") {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::function<void(nlohmann::json&)>>> edits = {
+      {"'gaussians[2].sigma': not symmetric",
+       [](nlohmann::json& m) { m["gaussians"][2]["sigma"][0][1] = 0.5; }},
+      {"'gaussians[1].sigma': not positive definite",
+       [](nlohmann::json& m) { m["gaussians"][1]["sigma"][3][3] = -1.0; }},
+      {"'gaussians[3].v': not a unit vector",
+       [](nlohmann::json& m) { m["gaussians"][3]["v"][0] = 2.0; }},
+      {"'alpha': must lie in (0, 1]", [](nlohmann::json& m) { m["alpha"] = 0.0; }},
+      {"'alpha': must lie in (0, 1]", [](nlohmann::json& m) { m["alpha"] = 2.0; }},
+  };
+  int n = 0;
+  for (const auto& [words, edit] : edits) {
+    INFO(words);
+    const std::string model = edited_model(dir, "bad" + std::to_string(n++) + ".json", edit);
+    require_refusal(run_bmds({"verify", model, "--fine-grid", "0", "--random", "8"}), {words});
+    require_refusal(run_bmds({"codegen", model, "-o", dir.file("x.hpp"), "--name", "x"}), {words});
+  }
 }

@@ -1,6 +1,20 @@
 # Offline trainer: may allocate and throw. Everything here is linked into the `bmds` tool.
 find_package(ZLIB REQUIRED)
 
+# Reading demonstrations (docs/input-formats.md): its own library, so that the fuzz targets
+# (fuzz/) build the readers without the training code.
+add_library(bmds_demonstrations STATIC
+  src/load_csv.cpp
+  src/load_demonstrations.cpp
+  src/load_mat.cpp
+  src/mat5.cpp
+)
+add_library(bmds::demonstrations ALIAS bmds_demonstrations)
+target_include_directories(bmds_demonstrations PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bmds_demonstrations PUBLIC bmds::model Eigen3::Eigen
+                      PRIVATE bmds::warnings ZLIB::ZLIB)
+target_compile_features(bmds_demonstrations PUBLIC cxx_std_17)
+
 add_library(bmds_trainer STATIC
   src/accuracy.cpp
   src/check_set.cpp
@@ -9,10 +23,6 @@ add_library(bmds_trainer STATIC
   src/example_demonstrations.cpp
   src/gaussian_fit.cpp
   src/initial_model.cpp
-  src/load_csv.cpp
-  src/load_demonstrations.cpp
-  src/load_mat.cpp
-  src/mat5.cpp
   src/merge_step.cpp
   src/mixture.cpp
   src/mixture_builder.cpp
@@ -35,6 +45,6 @@ target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 # with the wrong allocator), and the trainer must evaluate the model with the same arithmetic as
 # the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
-  PUBLIC bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
-  PRIVATE bmds::warnings ZLIB::ZLIB)
+  PUBLIC bmds::demonstrations bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
+  PRIVATE bmds::warnings)
 target_compile_features(bmds_trainer PUBLIC cxx_std_17)

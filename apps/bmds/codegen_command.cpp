@@ -1,9 +1,7 @@
 // `bmds codegen MODEL -o HEADER --name NAME --scalar double|float` (docs/codegen.md).
 #include <CLI/CLI.hpp>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "bmds/codegen/checked_header.hpp"
@@ -11,6 +9,7 @@
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/printable.hpp"
+#include "bmds/model/read_file.hpp"
 #include "bmds/model/sha256.hpp"
 #include "commands.hpp"
 
@@ -26,14 +25,6 @@ struct CodegenArgs {
   bool strict = false;
   bool allow_uncertified = false;
 };
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw model::InputError(path, 0, "", "cannot open the model file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 // The training certificate the model file states (report.certificate, docs/model-format.md).
 // A model that says it does not hold is refused unless allowed; returns why it does not hold
@@ -62,24 +53,30 @@ std::string check_certificate(const model::ModelFile& model, const std::string& 
 
 int run_codegen(const CodegenArgs& args) {
   model::check_output_path(args.output_path, {args.model_path});
-  const std::string bytes = read_bytes(args.model_path);
-  const model::ModelFile model = model::read_model_file(args.model_path);
+  // One read: the header's hash is of the very bytes that were validated.
+  const std::string bytes = model::read_file(args.model_path, model::kMaxModelFileBytes);
+  const model::ModelFile model = model::parse_model_file(bytes, args.model_path);
   const std::string uncertified = check_certificate(model, args.model_path, args.allow_uncertified);
-  model::ValidationOptions validation;
+  model::ValidationOptions validation;  // the validator `bmds verify` runs, with its options
   validation.samples_per_gaussian = args.check_samples;
   validation.strict = args.strict;
+  validation.require_certificate = !args.allow_uncertified;
   codegen::HeaderOptions options;
   options.name = args.name;
   options.scalar =
       args.scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
   options.model_sha256 = model::Sha256::hex(bytes);
-  const codegen::CheckedHeader checked =
-      codegen::generate_checked_header(model, args.model_path, options, validation);
+  const codegen::CheckedHeader checked = codegen::generate_checked_header(
+      model, args.model_path, options, validation,
+      "--allow-uncertified, ALLOW_UNCERTIFIED in bm_add_model,");
   const model::ValidationReport& report = checked.report;
   model::write_file_atomically(args.output_path, checked.text);
-  if (!report.sampled_summary.empty()) {
+  if (!report.certificate_problem.empty()) {
+    std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.certificate_problem
+              << " (the header is written because of --allow-uncertified)\n";
+  } else if (!report.sampled_summary.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
-              << " (the header is written; --strict refuses such a model)\n";
+              << " (at most 1% of the points: the header is written; --strict refuses it)\n";
   }
   if (!uncertified.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << uncertified
@@ -114,7 +111,11 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--name", args->name,
                   "Model name: the header's namespace (a C++ identifier, e.g. angle)")
       ->required()
-      ->check([](const std::string& name) { return codegen::model_name_problem(name); });
+      ->check([](const std::string& name) {
+        const auto problem = codegen::model_name_problem(name);
+        return problem ? model::printable(name) + " cannot name the model's namespace: " + *problem
+                       : std::string();
+      });
   cmd->add_option("--scalar", args->scalar,
                   "Scalar type of the header: double, or float (rounded once from double)")
       ->check(CLI::IsMember({"double", "float"}))
@@ -125,10 +126,11 @@ void add_codegen_command(CLI::App& app, Commands& commands) {
       ->capture_default_str();
   cmd->add_flag("--strict", args->strict,
                 "Refuse the model when the sampled checks of (b) or (c) find a violation too "
-                "(by default they are reported as a warning, as the trainer does)");
+                "(by default a share of at most 1% is reported as a warning, as the trainer does)");
   cmd->add_flag("--allow-uncertified", args->allow_uncertified,
-                "Write the header although the model file states that its stability certificate "
-                "(report.certificate.holds) does not hold; by default such a model is refused");
+                "Write the header although the model's stability certificate does not hold (the "
+                "model file states so in report.certificate.holds, or more than 1% of the sampled "
+                "points fail (b) or (c)); by default such a model is refused");
   cmd->callback([args, &commands] { commands.run = [args] { return run_codegen(*args); }; });
 }
 

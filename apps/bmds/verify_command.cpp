@@ -1,5 +1,6 @@
-// `bmds verify MODEL.json`: the stability verifier (evaluation/verifier.hpp) on a trained model,
-// through the runtime's Eq. 10 evaluator. Exit 0 when every start converges, 1 otherwise.
+// `bmds verify MODEL.json`: the model validator of `bmds codegen`, then the stability verifier
+// (evaluation/verifier.hpp) through the runtime's Eq. 10 evaluator. Exit 0 when the certificate
+// holds and every start converges, 1 otherwise, 2 for a malformed model or bad usage.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/verifier.hpp"
 #include "bmds/model/input_error.hpp"
+#include "bmds/model/validate_model.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "commands.hpp"
 #include "option_checks.hpp"
@@ -41,6 +43,11 @@ constexpr double kMaxStepsPerStart = 1e7;
 
 int run_verify(const VerifyArgs& args) {
   const model::ModelFile file = model::read_model_file(args.model);
+  // The validator `bmds codegen` runs, with its defaults: a model it refuses as malformed is
+  // refused here too (exit 2); a certificate that does not hold is a failed check (exit 1).
+  model::ValidationOptions validation;
+  validation.require_certificate = false;
+  const model::ValidationReport checks = model::validate_model(file, args.model, validation);
   const evaluation::BmModel model(file);
   trainer::Demonstrations demos;
   if (!args.lasa_shape.empty()) {
@@ -83,9 +90,15 @@ int run_verify(const VerifyArgs& args) {
   o.seed = args.seed;
   std::cout << "bmds verify " << args.model << ": K = " << model.size() << ", d = " << file.dim
             << ", box from the " << box_source << " enlarged by " << 100.0 * args.enlarge << "%\n";
+  if (checks.certificate_problem.empty()) {
+    std::cout << "certificate (the checks of bmds codegen): holds\n";
+  } else {
+    std::cout << "FAIL certificate (the checks of bmds codegen; codegen refuses this model): "
+              << checks.certificate_problem << "\n";
+  }
   const evaluation::VerifyReport report = evaluation::verify(model, o);
   std::cout << evaluation::format_report(report, o);
-  return report.passed() ? 0 : 1;
+  return report.passed() && checks.certificate_problem.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -97,7 +110,8 @@ void add_verify_command(CLI::App& app, Commands& commands) {
       "Stability verifier: integrates the model (runtime Eq. 10 evaluator, explicit Euler) from a "
       "16x16 and a 64x64 grid and from random starts over the demonstrations' bounding box "
       "enlarged by 50%; reports convergence, spurious attractors, limit cycles and the slowest "
-      "start. Exit 1 if any start fails.");
+      "start; first it validates the model as bmds codegen does. Exit 1 if any start fails or the "
+      "certificate does not hold, 2 for a malformed model.");
   cmd->add_option("model", args->model, "model file (bmds-model JSON)")->required();
   cmd->add_option("--demos", args->demos, "demonstration files (.mat, .csv) giving the box");
   cmd->add_option("--lasa-shape", args->lasa_shape, "LASA shape name giving the box (e.g. GShape)");

@@ -6,16 +6,21 @@
 
 namespace bmds::codegen {
 
-std::string model_name_problem(const std::string& name) {
-  if (is_valid_model_name(name)) return {};
-  return "'" + name + "' is not a C++ identifier that can name a namespace";
-}
-
 CheckedHeader generate_checked_header(const model::ModelFile& model, const std::string& file,
                                       const HeaderOptions& options,
-                                      const model::ValidationOptions& validation) {
+                                      const model::ValidationOptions& validation,
+                                      const std::string& how_to_insist) {
+  model::ValidationOptions report_only = validation;
+  report_only.require_certificate = false;  // refused below, with the hint how to insist
   CheckedHeader result;
-  result.report = model::validate_model(model, file, validation);
+  result.report = model::validate_model(model, file, report_only);
+  const model::ValidationReport& report = result.report;
+  if (!report.certificate_problem.empty() && validation.require_certificate) {
+    throw model::InputError(file, 0, report.certificate_field,
+                            report.certificate_problem +
+                                "; refused: the model's stability certificate does not hold (" +
+                                how_to_insist + " generates it anyway)");
+  }
   try {
     result.text = generate_header(model, options);
   } catch (const std::invalid_argument& e) {

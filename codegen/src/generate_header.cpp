@@ -1,14 +1,13 @@
 #include "bmds/codegen/generate_header.hpp"
 
-#include <cctype>
 #include <cmath>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "bmds/codegen/float_literal.hpp"
 #include "bmds/model/packed_model.hpp"
+#include "bmds/model/printable.hpp"
 #include "bmds/runtime/model_view.hpp"
 
 #ifndef BMDS_VERSION_STRING
@@ -17,42 +16,6 @@
 
 namespace bmds::codegen {
 namespace {
-
-const std::set<std::string>& cpp_keywords() {
-  static const std::set<std::string> keywords = {"alignas",       "alignof",     "and",
-                                                 "and_eq",        "asm",         "auto",
-                                                 "bitand",        "bitor",       "bool",
-                                                 "break",         "case",        "catch",
-                                                 "char",          "char8_t",     "char16_t",
-                                                 "char32_t",      "class",       "compl",
-                                                 "concept",       "const",       "consteval",
-                                                 "constexpr",     "constinit",   "const_cast",
-                                                 "continue",      "co_await",    "co_return",
-                                                 "co_yield",      "decltype",    "default",
-                                                 "delete",        "do",          "double",
-                                                 "dynamic_cast",  "else",        "enum",
-                                                 "explicit",      "export",      "extern",
-                                                 "false",         "float",       "for",
-                                                 "friend",        "goto",        "if",
-                                                 "inline",        "int",         "long",
-                                                 "mutable",       "namespace",   "new",
-                                                 "noexcept",      "not",         "not_eq",
-                                                 "nullptr",       "operator",    "or",
-                                                 "or_eq",         "private",     "protected",
-                                                 "public",        "register",    "reinterpret_cast",
-                                                 "requires",      "return",      "short",
-                                                 "signed",        "sizeof",      "static",
-                                                 "static_assert", "static_cast", "struct",
-                                                 "switch",        "template",    "this",
-                                                 "thread_local",  "throw",       "true",
-                                                 "try",           "typedef",     "typeid",
-                                                 "typename",      "union",       "unsigned",
-                                                 "using",         "virtual",     "void",
-                                                 "volatile",      "wchar_t",     "while",
-                                                 "xor",           "xor_eq",      "std",
-                                                 "bmds"};
-  return keywords;
-}
 
 // Prints values with the chosen scalar: double as is, float rounded once from double.
 class Emitter {
@@ -109,23 +72,9 @@ std::string generator_version() {
   return BMDS_VERSION_STRING;
 }
 
-bool is_valid_model_name(const std::string& name) {
-  if (name.empty() || name.size() > 64) return false;
-  if (!(std::isalpha(static_cast<unsigned char>(name[0])) || name[0] == '_')) return false;
-  for (char c : name) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
-  }
-  // Names with a double underscore or a leading underscore + capital are reserved.
-  if (name.find("__") != std::string::npos) return false;
-  if (name[0] == '_') return false;
-  return cpp_keywords().count(name) == 0;
-}
-
 std::string generate_header(const model::ModelFile& model, const HeaderOptions& options) {
-  if (!is_valid_model_name(options.name)) {
-    throw std::invalid_argument("model name '" + options.name +
-                                "' is not a usable C++ namespace name (letters, digits, _; "
-                                "starting with a letter; no keyword)");
+  if (const auto problem = model_name_problem(options.name)) {
+    throw std::invalid_argument("model name " + model::printable(options.name) + ": " + *problem);
   }
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());

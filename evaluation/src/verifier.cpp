@@ -19,14 +19,24 @@ Box demos_box(const trainer::Demonstrations& demos) {
 }
 
 Box model_box(const model::ModelFile& model) {
-  const auto& report = model.report;
-  if (report.is_object() && report.contains("box_min") && report.contains("box_max")) {
-    const auto lo = report.at("box_min").get<std::vector<double>>();
-    const auto hi = report.at("box_max").get<std::vector<double>>();
-    if (static_cast<int>(lo.size()) == model.dim && static_cast<int>(hi.size()) == model.dim) {
-      return Box{Eigen::Map<const Eigen::VectorXd>(lo.data(), model.dim),
-                 Eigen::Map<const Eigen::VectorXd>(hi.data(), model.dim)};
+  // The report is free-form JSON: its box is used only when it is d finite numbers a side,
+  // min <= max (a file edited into anything else falls back to the Gaussians' extent).
+  const auto side = [&](const char* key, Eigen::VectorXd& out) {
+    const auto& report = model.report;
+    if (!report.is_object() || !report.contains(key)) return false;
+    const auto& j = report.at(key);
+    if (!j.is_array() || static_cast<int>(j.size()) != model.dim) return false;
+    out.resize(model.dim);
+    for (int i = 0; i < model.dim; ++i) {
+      const auto& x = j[static_cast<std::size_t>(i)];
+      if (!x.is_number() || !std::isfinite(x.get<double>())) return false;
+      out[i] = x.get<double>();
     }
+    return true;
+  };
+  Eigen::VectorXd lo, hi;
+  if (side("box_min", lo) && side("box_max", hi) && (lo.array() <= hi.array()).all()) {
+    return Box{lo, hi};
   }
   Box box{model.target, model.target};
   for (const auto& g : model.gaussians) {

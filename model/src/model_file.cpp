@@ -1,11 +1,14 @@
 #include "bmds/model/model_file.hpp"
 
+#include <climits>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/input_error.hpp"
+#include "bmds/model/packed_model.hpp"
+#include "bmds/model/printable.hpp"
+#include "bmds/model/read_file.hpp"
 
 namespace bmds::model {
 namespace {
@@ -49,9 +52,15 @@ class Reader {
     return value;
   }
 
+  // An int, range-checked before it is narrowed (4294967298 is not read as 2).
   int integer(const json& j, const std::string& field) const {
     if (!j.is_number_integer()) fail(field, "expected an integer");
-    return j.get<int>();
+    if (j.is_number_unsigned()
+            ? j.get<std::uint64_t>() > INT_MAX
+            : j.get<std::int64_t>() < INT_MIN || j.get<std::int64_t>() > INT_MAX) {
+      fail(field, "integer out of range: " + j.dump());
+    }
+    return static_cast<int>(j.get<std::int64_t>());
   }
 
   Eigen::VectorXd vector(const json& j, Eigen::Index size, const std::string& field) const {
@@ -113,6 +122,52 @@ std::vector<int> read_parents(const Reader& rd, const json& j, size_t count) {
   return parents;
 }
 
+// Counts the values and the nesting of a document without building it: the limits are
+// checked before nlohmann's DOM (several times the text's size in memory) is built.
+class Census : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool key(string_t&) override { return true; }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t byte, const std::string&,
+                   const nlohmann::detail::exception& e) override {
+    problem = "not valid JSON (at byte " + std::to_string(byte) + "): " + printable(e.what(), 160);
+    return false;
+  }
+
+  std::string problem;  ///< empty when the document is valid and within the limits
+
+ private:
+  bool value() {
+    if (++values_ <= kMaxModelValues) return true;
+    problem = "more than " + std::to_string(kMaxModelValues) + " JSON values (the limit)";
+    return false;
+  }
+  bool open() {
+    if (++depth_ > kMaxModelDepth) {
+      problem = "nested deeper than " + std::to_string(kMaxModelDepth) + " (the limit)";
+      return false;
+    }
+    return value();
+  }
+  bool close() {
+    --depth_;
+    return true;
+  }
+
+  long values_ = 0;
+  int depth_ = 0;
+};
+
 }  // namespace
 
 std::string model_file_text(const ModelFile& model) {
@@ -150,14 +205,20 @@ void write_model_file(const std::string& path, const ModelFile& model) {
 }
 
 ModelFile read_model_file(const std::string& path) {
-  Reader rd(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the model file");
+  return parse_model_file(read_file(path, kMaxModelFileBytes), path);
+}
+
+ModelFile parse_model_file(std::string_view text, const std::string& name) {
+  Reader rd(name);
   json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, 0, "", std::string("not valid JSON: ") + e.what());
+  try {  // nlohmann reports some problems (a number beyond double) by exception, not callback
+    Census census;
+    if (!json::sax_parse(text, &census) || !census.problem.empty()) {
+      rd.fail("", census.problem.empty() ? "not valid JSON" : census.problem);
+    }
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
+    rd.fail("", "not valid JSON: " + printable(e.what(), 160));
   }
   const json& format = rd.member(doc, "format", "");
   if (!format.is_string() || format.get<std::string>() != kModelFormat) {
@@ -179,6 +240,10 @@ ModelFile read_model_file(const std::string& path) {
   const json& gaussians = rd.member(doc, "gaussians", "");
   if (!gaussians.is_array() || gaussians.empty())
     rd.fail("gaussians", "expected a non-empty array");
+  if (gaussians.size() > static_cast<std::size_t>(kPackedMaxK)) {
+    rd.fail("gaussians", std::to_string(gaussians.size()) + " Gaussians, above the limit of " +
+                             std::to_string(kPackedMaxK));
+  }
   for (size_t k = 0; k < gaussians.size(); ++k) {
     const std::string at = "gaussians[" + std::to_string(k) + "].";
     const json& g = gaussians[k];
@@ -188,10 +253,11 @@ ModelFile read_model_file(const std::string& path) {
     rec.A = rd.matrix(rd.member(g, "A", at), d, d, at + "A");
     rec.B = rd.vector(rd.member(g, "B", at), d, at + "B");
     rec.v = rd.vector(rd.member(g, "v", at), d, at + "v");
-    if (g.contains("samples")) {
-      const Eigen::VectorXd s = rd.vector(g.at("samples"), 2, at + "samples");
-      rec.first_sample = static_cast<int>(s[0]);
-      rec.last_sample = static_cast<int>(s[1]);
+    if (g.is_object() && g.contains("samples")) {
+      const json& s = g.at("samples");
+      if (!s.is_array() || s.size() != 2) rd.fail(at + "samples", "expected 2 integers");
+      rec.first_sample = rd.integer(s[0], at + "samples[0]");
+      rec.last_sample = rd.integer(s[1], at + "samples[1]");
     }
     model.gaussians.push_back(std::move(rec));
   }

@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "bmds/model/certificate.hpp"
 #include "bmds/model/condition_b.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/mixture_density.hpp"
@@ -119,6 +120,45 @@ struct Sampler {
   }
 };
 
+// (b) on samples_per_gaussian points around each Gaussian, (c) on every second one projected
+// onto its plane (docs/codegen.md); the counts and the first failure go into sampler.report.
+void sample_conditions(const ModelFile& model, const ValidationOptions& options, Sampler& sampler) {
+  if (options.samples_per_gaussian <= 0) return;
+  const int d = model.dim;
+  const int num_k = static_cast<int>(model.gaussians.size());
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> radius(0.0, 2.5);
+  for (int k = 0; k < num_k; ++k) {
+    const auto& g = model.gaussians[static_cast<std::size_t>(k)];
+    const MatrixXd chol = Eigen::LLT<MatrixXd>(g.sigma.topLeftCorner(d, d)).matrixL();
+    const VectorXd mu = g.mu.head(d);
+    const MatrixXd projector = MatrixXd::Identity(d, d) - g.v * g.v.transpose();
+    for (int s = 0; s < options.samples_per_gaussian; ++s) {
+      VectorXd z(d);
+      for (int i = 0; i < d; ++i) z[i] = normal(sampler.rng);
+      const double r = radius(sampler.rng) / z.norm();
+      VectorXd offset = chol * z;
+      offset *= r;
+      const VectorXd x = mu + offset;
+      sampler.check_b(x.data());
+      if (k > 0 && s % 2 == 0) {
+        const VectorXd on_plane = mu + projector * offset;
+        sampler.check_c(on_plane.data(), k);
+      }
+    }
+  }
+  sampler.report.condition_b_failures = sampler.failures_b;
+  sampler.report.condition_c_failures = sampler.failures_c;
+  if (sampler.failures_b + sampler.failures_c > 0) {
+    sampler.report.sampled_summary = sampler.first_failure + " (" +
+                                     std::to_string(sampler.failures_b) + " of " +
+                                     std::to_string(sampler.report.condition_b_points) +
+                                     " points fail (b), " + std::to_string(sampler.failures_c) +
+                                     " of " + std::to_string(sampler.report.condition_c_points) +
+                                     " fail (c); seed " + std::to_string(options.seed) + ")";
+  }
+}
+
 }  // namespace
 
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
@@ -130,6 +170,10 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
   };
   if (d < 1 || d > kMaxDim) refuse("dim", "must be 1.." + std::to_string(kMaxDim));
   if (num_k < 1) refuse("gaussians", "a model needs at least one Gaussian");
+  if (num_k > kPackedMaxK) {
+    refuse("gaussians",
+           std::to_string(num_k) + " Gaussians, above the limit of " + std::to_string(kPackedMaxK));
+  }
   if (model.target.size() != d) refuse("target", "expected " + std::to_string(d) + " numbers");
   if (!model.target.allFinite()) refuse("target", "not finite");
   if (!(model.delta > 0) || !std::isfinite(model.delta)) refuse("delta", "must be > 0 and finite");
@@ -208,40 +252,25 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
   }
 
   Sampler sampler{model, view, std::mt19937_64(options.seed), {}, 0, 0, {}};
-  if (options.samples_per_gaussian <= 0) return sampler.report;
-  std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> radius(0.0, 2.5);
-  for (int k = 0; k < num_k; ++k) {
-    const auto& g = model.gaussians[static_cast<std::size_t>(k)];
-    const MatrixXd chol = Eigen::LLT<MatrixXd>(g.sigma.topLeftCorner(d, d)).matrixL();
-    const VectorXd mu = g.mu.head(d);
-    const MatrixXd projector = MatrixXd::Identity(d, d) - g.v * g.v.transpose();
-    for (int s = 0; s < options.samples_per_gaussian; ++s) {
-      VectorXd z(d);
-      for (int i = 0; i < d; ++i) z[i] = normal(sampler.rng);
-      const double r = radius(sampler.rng) / z.norm();
-      VectorXd offset = chol * z;
-      offset *= r;
-      const VectorXd x = mu + offset;
-      sampler.check_b(x.data());
-      if (k > 0 && s % 2 == 0) {
-        const VectorXd on_plane = mu + projector * offset;
-        sampler.check_c(on_plane.data(), k);
-      }
-    }
+  sample_conditions(model, options, sampler);
+  ValidationReport& report = sampler.report;
+  const StatedCertificate stated = stated_certificate(model);
+  if (!report.sampled_summary.empty()) {
+    report.certificate_field = "gaussians";
+    report.certificate_problem = report.sampled_summary;
+  } else if (stated.present && !stated.holds) {
+    report.certificate_field = stated.field;
+    report.certificate_problem =
+        "the training report states that the certificate does not hold: " + stated.why;
+  } else if (!stated.present && options.samples_per_gaussian <= 0) {
+    report.certificate_field = "report.validation";
+    report.certificate_problem =
+        "no certificate: the file has no training validation and the sampled checks were skipped";
   }
-  sampler.report.condition_b_failures = sampler.failures_b;
-  sampler.report.condition_c_failures = sampler.failures_c;
-  if (sampler.failures_b + sampler.failures_c > 0) {
-    sampler.report.sampled_summary = sampler.first_failure + " (" +
-                                     std::to_string(sampler.failures_b) + " of " +
-                                     std::to_string(sampler.report.condition_b_points) +
-                                     " points fail (b), " + std::to_string(sampler.failures_c) +
-                                     " of " + std::to_string(sampler.report.condition_c_points) +
-                                     " fail (c); seed " + std::to_string(options.seed) + ")";
-    if (options.strict) refuse("gaussians", sampler.report.sampled_summary);
+  if (!report.certificate_problem.empty() && options.require_certificate) {
+    refuse(report.certificate_field, report.certificate_problem);
   }
-  return sampler.report;
+  return report;
 }
 
 }  // namespace bmds::model

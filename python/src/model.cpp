@@ -5,8 +5,6 @@
 #include <pybind11/numpy.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "bindings.hpp"
@@ -14,6 +12,8 @@
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
+#include "bmds/model/printable.hpp"
+#include "bmds/model/read_file.hpp"
 #include "bmds/model/sha256.hpp"
 #include "bmds/model/validate_model.hpp"
 #include "bmds/runtime/integrate.hpp"
@@ -25,14 +25,6 @@ namespace {
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 constexpr py::ssize_t kMaxRolloutSteps = 10'000'000;  // checked before the states are allocated
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw model::InputError(path, 0, "", "cannot open the model file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 // The rows of X as states: X is (n, d), or (d,) for one state.
 struct States {
@@ -148,16 +140,19 @@ py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py
 }
 
 std::string codegen(const ModelHandle& h, const std::string& name, const std::string& scalar,
-                    int check_samples, bool strict) {
-  const std::string problem = codegen::model_name_problem(name);
-  if (!problem.empty()) throw model::InputError("name", 0, "", problem);
+                    int check_samples, bool allow_uncertified) {
+  if (const auto problem = codegen::model_name_problem(name)) {
+    throw model::InputError("name", 0, "",
+                            model::printable(name) + " cannot name the model's namespace: " +
+                                *problem);
+  }
   if (scalar != "double" && scalar != "float") {
     throw model::InputError("scalar", 0, "", "'" + scalar + "' is neither double nor float");
   }
   if (check_samples < 0) throw model::InputError("check_samples", 0, "", "must be >= 0");
   model::ValidationOptions validation;
   validation.samples_per_gaussian = check_samples;
-  validation.strict = strict;
+  validation.require_certificate = !allow_uncertified;
   codegen::HeaderOptions options;
   options.name = name;
   options.scalar = scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
@@ -165,11 +160,12 @@ std::string codegen(const ModelHandle& h, const std::string& name, const std::st
   codegen::CheckedHeader checked;
   {
     py::gil_scoped_release release;
-    checked = codegen::generate_checked_header(h.file, h.origin, options, validation);
+    checked = codegen::generate_checked_header(h.file, h.origin, options, validation,
+                                               "allow_uncertified=True");
   }
-  if (!checked.report.sampled_summary.empty()) {
-    const std::string warning = h.origin + ": " + checked.report.sampled_summary +
-                                " (the header is returned; strict=True refuses such a model)";
+  if (!checked.report.certificate_problem.empty()) {
+    const std::string warning = h.origin + ": " + checked.report.certificate_problem +
+                                " (the header is returned because of allow_uncertified=True)";
     py::module_::import("warnings").attr("warn")(warning);
   }
   return checked.text;
@@ -181,13 +177,15 @@ ModelHandle::ModelHandle(model::ModelFile model, std::string bytes, std::string 
     : file(std::move(model)), text(std::move(bytes)), origin(std::move(where)) {
   model::ValidationOptions structure;  // the structural checks only; codegen samples
   structure.samples_per_gaussian = 0;
+  structure.require_certificate = false;
   model::validate_model(file, origin, structure);
   packed = model::pack_model(file);
 }
 
 ModelHandle ModelHandle::load(const std::string& path) {
-  std::string bytes = read_bytes(path);
-  return ModelHandle(model::read_model_file(path), std::move(bytes), path);
+  std::string bytes = model::read_file(path, model::kMaxModelFileBytes);
+  model::ModelFile file = model::parse_model_file(bytes, path);
+  return ModelHandle(std::move(file), std::move(bytes), path);
 }
 
 void add_model(py::module_& m) {
@@ -230,7 +228,7 @@ void add_model(py::module_& m) {
            "Explicit Euler from x0 (integrate_step, as the Stepper does): (steps + 1) x d "
            "states; |f| limited to max_speed when > 0.")
       .def("codegen", &codegen, py::arg("name"), py::arg("scalar") = "double",
-           py::arg("check_samples") = 200, py::arg("strict") = false,
+           py::arg("check_samples") = 200, py::arg("allow_uncertified") = false,
            "The constexpr C++17 header `bmds codegen --name NAME --scalar SCALAR` writes.")
       .def("__repr__", [](const ModelHandle& h) {
         return "<bmds.Model " + h.origin + ": d = " + std::to_string(h.file.dim) +

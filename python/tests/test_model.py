@@ -189,7 +189,7 @@ def test_codegen_refuses_what_the_tool_refuses(chain, tmp_path):
         chain.codegen("namespace")
     assert str(error.value).split(": ", 1)[1] in done.stderr
     unstable = bmds.Model.load(str(DATA / "random_d3_k6.json"))
-    with pytest.warns(UserWarning, match=r"condition \(b\) of Theorem 1 fails"):
-        unstable.codegen("unstable")
     with pytest.raises(bmds.InputError, match=r"condition \(b\) of Theorem 1 fails"):
-        unstable.codegen("unstable", strict=True)
+        unstable.codegen("unstable")
+    with pytest.warns(UserWarning, match=r"condition \(b\) of Theorem 1 fails"):
+        unstable.codegen("unstable", allow_uncertified=True)

@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "bmds/model/input_error.hpp"
@@ -279,12 +280,20 @@ class Parser {
                    std::to_string(kMaxMatInflatedBytes) + " per file (" + std::to_string(budget) +
                    ")");
     }
-    out.resize(total + 1);  // one byte more: an overlong stream shows itself
-    if (rc != Z_STREAM_END) rc = run(zs, out, 8);
+    // The buffer grows with what really inflates (a tag may lie), up to one byte more than the
+    // tag declares, so that an overlong stream shows itself.
+    while (rc == Z_OK && out.size() < total + 1) {
+      const std::size_t used = out.size();
+      out.resize(std::min(total + 1, std::max<std::size_t>(2 * used, std::size_t{1} << 16)));
+      rc = run(zs, out, used);
+    }
+    if (zs.total_out > total) {
+      fail("", "compressed data inflates to more than the " + std::to_string(total) +
+                   " bytes its tag declares");
+    }
     if (rc != Z_STREAM_END) fail("", "compressed data damaged or cut" + zlib_detail(rc, zs));
     if (zs.total_out != total) {
-      fail("", "compressed data inflates to " +
-                   (zs.total_out > total ? "more than" : std::to_string(zs.total_out)) +
+      fail("", "compressed data inflates to " + std::to_string(zs.total_out) +
                    " bytes, its tag declares " + std::to_string(total));
     }
     if (zs.avail_in != 0) {

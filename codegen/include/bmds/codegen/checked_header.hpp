@@ -13,17 +13,18 @@ namespace bmds::codegen {
 
 struct CheckedHeader {
   std::string text;                ///< the header
-  model::ValidationReport report;  ///< the sampled checks' counts (warnings when violated)
+  model::ValidationReport report;  ///< the sampled checks' counts and the certificate's verdict
 };
 
-/// Empty when `name` can be a model's namespace (is_valid_model_name), else the reason.
-std::string model_name_problem(const std::string& name);
-
 /// model::validate_model (throws InputError naming `file`), then generate_header; a value the
-/// header cannot hold (NaN, a float overflow) becomes an InputError naming `file` too.
+/// header cannot hold (NaN, a float overflow) becomes an InputError naming `file` too. A model
+/// whose certificate does not hold is refused when validation.require_certificate, and the
+/// message ends with `how_to_insist` (the caller's option that generates it anyway); else the
+/// header is generated and report.certificate_problem says why it is uncertified.
 /// `file` is used in messages only.
 CheckedHeader generate_checked_header(const model::ModelFile& model, const std::string& file,
                                       const HeaderOptions& options,
-                                      const model::ValidationOptions& validation);
+                                      const model::ValidationOptions& validation,
+                                      const std::string& how_to_insist);
 
 }  // namespace bmds::codegen

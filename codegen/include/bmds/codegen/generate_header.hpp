@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "bmds/codegen/model_name.hpp"
 #include "bmds/model/model_file.hpp"
 
 namespace bmds::codegen {
@@ -18,9 +19,6 @@ struct HeaderOptions {
 
 /// Version of the generator printed in the banner (the project version).
 std::string generator_version();
-
-/// True when `name` can be the model's namespace (an identifier that is no C++ keyword).
-bool is_valid_model_name(const std::string& name);
 
 /// The header's text. Deterministic: the same model and options give the same bytes. Throws
 /// std::invalid_argument for a bad name or a value that is NaN/Inf (or overflows float).

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace bmds::model {
@@ -20,6 +22,13 @@ struct FieldSpec {
   double plane_softness = 0.0;  ///< plane blend half-width, in stds of Sxx^k along v^k; 0: hard
   double speed_cap = 0.0;       ///< |f| <= this, in state units per second; 0: no cap
 };
+
+/// Limits of the reader, checked before the document is built (docs/model-format.md): the
+/// file's bytes, its JSON values (numbers, strings, arrays, ... each counts one) and nesting.
+/// A model of K = 2048 Gaussians in d = 12 holds ~1.6 million values.
+inline constexpr std::size_t kMaxModelFileBytes = std::size_t{64} << 20;
+inline constexpr long kMaxModelValues = 1L << 21;
+inline constexpr int kMaxModelDepth = 64;
 
 /// One Gaussian G^k of the final mixture, in target-centred coordinates.
 struct GaussianRecord {
@@ -54,8 +63,11 @@ std::string model_file_text(const ModelFile& model);
 /// Writes model_file_text atomically (temp file + rename).
 void write_model_file(const std::string& path, const ModelFile& model);
 
-/// Reads and validates the structure (format, version, shapes, finiteness); throws InputError
-/// naming the file and the JSON path of the offending field.
+/// Reads and validates the structure (format, version, shapes, finiteness, integer ranges,
+/// the limits above); throws InputError naming the file and the JSON path of the offending
+/// field.
 ModelFile read_model_file(const std::string& path);
+/// The same from a file's text; `name` is used in messages.
+ModelFile parse_model_file(std::string_view text, const std::string& name);
 
 }  // namespace bmds::model

@@ -12,10 +12,9 @@ namespace bmds::model {
 struct ValidationOptions {
   int samples_per_gaussian = 200;  ///< sampled checks of Theorem 1 (b) and (c); 0 skips them
   unsigned seed = 20101;           ///< fixed: the same model always gets the same verdict
-  /// Refuse on a sampled (b)/(c) violation too. Off by default, like the trainer's policy:
-  /// isolated sampled violations of a model that passed the convergence gate are reported
-  /// (ValidationReport::sampled_summary), not fatal (docs/codegen.md).
-  bool strict = false;
+  /// Refuse a model whose certificate does not hold (ValidationReport::certificate_problem).
+  /// `bmds codegen --allow-uncertified` and `bmds verify` (which reports it) turn it off.
+  bool require_certificate = true;
 };
 
 /// Counts of the sampled checks (for the command's summary).
@@ -26,14 +25,21 @@ struct ValidationReport {
   int condition_b_failures = 0;   ///< sampled points where (b) fails
   int condition_c_failures = 0;   ///< plane points where (c) fails
   std::string sampled_summary;    ///< the first failure and the counts; empty when none failed
+  /// Why the model's stability certificate does not hold, empty when it does: a sampled (b) or
+  /// (c) violation, the training report stating a failed check (stated_certificate()), or no
+  /// evidence at all (no training report and the sampled checks skipped).
+  std::string certificate_problem;
+  std::string certificate_field;  ///< the field certificate_problem is about
 };
 
 /// Structure (dimensions, finiteness; read_model_file did the shapes), Sigma^k symmetric and
 /// SPD, Sxx^k SPD, v^k unit, A^k = Svx^k (Sxx^k)^-1 and B^k = mu_v^k - A^k mu_x^k for k > 1,
 /// mu_x^1 = 0, delta > 0, alpha in (0, 1]; Theorem 1 (a) f(0) = 0 with 0 in Omega^1 and D,
 /// (e) the symmetric part of A^1 negative definite; and on sampled points (b) and (c) as the
-/// trainer states them (docs/codegen.md): violations there are counted in the report, and
-/// refused only with options.strict. `file` is used in messages only.
+/// trainer states them (docs/codegen.md), counted in the report. The certificate holds when
+/// no sampled point fails and the training report (when the file has one) states that its own
+/// validation passed; otherwise the model is refused unless !options.require_certificate.
+/// `file` is used in messages only.
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options = {});
 
