@@ -12,6 +12,7 @@ option(BMDS_BUILD_PYTHON "Build the Python module (python/; pybind11, numpy)" ${
 option(BMDS_TEST_PACKAGE "Test the install tree, the consumer example and the Debian package"
        ON)
 option(BMDS_WERROR "Treat warnings in our own code as errors" ON)
+option(BMDS_FUZZ "Build the libFuzzer targets (clang; preset fuzz)" OFF)
 set(BMDS_LASA_DIR "${PROJECT_SOURCE_DIR}/../shared/lasa" CACHE PATH
     "LASA Handwriting Dataset folder (holding mat/); overridden by the BMDS_LASA_DIR env variable")
 
@@ -52,6 +53,9 @@ add_subdirectory(evaluation)
 add_subdirectory(codegen)
 add_subdirectory(apps)
 add_subdirectory(firmware_sim)
+if(BMDS_BUILD_TESTS OR BMDS_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(BMDS_BUILD_TESTS)
   enable_testing()

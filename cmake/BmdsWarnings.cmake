@@ -7,7 +7,7 @@ target_compile_options(bmds_warnings INTERFACE
   -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
   # GCC 12 at -O3 flags the unused tail of Eigen's fixed-capacity dynamic vectors as
   # "maybe uninitialized" (loops run to the runtime dimension): a known false positive.
-  -Wno-maybe-uninitialized)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(BMDS_WERROR)
   target_compile_options(bmds_warnings INTERFACE -Werror)
 endif()
