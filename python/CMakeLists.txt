@@ -13,8 +13,8 @@ find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module NumP
 find_package(pybind11 2.6 CONFIG REQUIRED)
 
 # The module links the project's static libraries into a shared object.
-set_target_properties(bmds_model bmds_trainer bmds_codegen bmds_train_options PROPERTIES
-                      POSITION_INDEPENDENT_CODE ON)
+set_target_properties(bmds_model bmds_demonstrations bmds_trainer bmds_codegen bmds_train_options
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
 pybind11_add_module(bmds_python MODULE NO_EXTRAS  # no LTO: compiled as the rest of the project
   src/module.cpp
   src/demonstrations.cpp

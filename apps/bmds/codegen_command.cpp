@@ -66,9 +66,9 @@ int run_codegen(const CodegenArgs& args) {
   options.scalar =
       args.scalar == "float" ? codegen::ScalarType::kFloat : codegen::ScalarType::kDouble;
   options.model_sha256 = model::Sha256::hex(bytes);
-  const codegen::CheckedHeader checked = codegen::generate_checked_header(
-      model, args.model_path, options, validation,
-      "--allow-uncertified, ALLOW_UNCERTIFIED in bm_add_model,");
+  const codegen::CheckedHeader checked =
+      codegen::generate_checked_header(model, args.model_path, options, validation,
+                                       "--allow-uncertified, ALLOW_UNCERTIFIED in bm_add_model,");
   const model::ValidationReport& report = checked.report;
   model::write_file_atomically(args.output_path, checked.text);
   if (!report.certificate_problem.empty()) {

@@ -52,7 +52,7 @@ struct Sampler {
   bool on_boundary(const double* x, const Evaluation<double, Eigen::Dynamic>& e) const {
     const int num_k = view.num_gaussians;
     double log_n[kPackedMaxK];
-    double best = -INFINITY, second = -INFINITY;
+    double best = -HUGE_VAL, second = -HUGE_VAL;
     int nearest = 0;
     for (int k = 0; k < num_k; ++k) {
       log_n[k] = log_density(view, k, x);
@@ -223,11 +223,18 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
   // (e): x^T A^1 x < 0 for x != 0, i.e. the symmetric part negative definite.
   const MatrixXd sym = 0.5 * (g1.A + g1.A.transpose());
   const double max_eig = Eigen::SelfAdjointEigenSolver<MatrixXd>(sym).eigenvalues().maxCoeff();
+  // Conditions of Theorem 1 that fail leave the model well-formed but uncertified: the first
+  // one found is the certificate's problem (refused below unless !require_certificate).
+  std::string certificate_field, certificate_problem;
+  const auto uncertified = [&](const std::string& field, const std::string& problem) {
+    if (!certificate_problem.empty()) return;
+    certificate_field = field;
+    certificate_problem = problem;
+  };
   if (!(max_eig < 0)) {
-    refuse(gaussian_field(0, "A"),
-           "condition (e) of Theorem 1 fails: the symmetric part of A^1 "
-           "has eigenvalue " +
-               number_text(max_eig) + " >= 0");
+    uncertified(gaussian_field(0, "A"),
+                "condition (e) of Theorem 1 fails: the symmetric part of A^1 has eigenvalue " +
+                    number_text(max_eig) + " >= 0");
   }
 
   const model::PackedModel packed = model::pack_model(model);
@@ -239,15 +246,14 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
     double scale = 0;
     for (const auto& g : model.gaussians) scale = std::max(scale, g.B.cwiseAbs().maxCoeff());
     if (!e.in_domain || e.region != 1) {
-      refuse("gaussians",
-             "condition (a) of Theorem 1: the target is not in Omega^1 and D "
-             "(region " +
-                 std::to_string(e.region) + ")");
-    }
-    if (!(e.velocity.cwiseAbs().maxCoeff() <= 1e-9 * std::max(scale, 1e-300))) {
-      refuse(gaussian_field(0, "B"),
-             "condition (a) of Theorem 1: f(0) = " + number_text(e.velocity.norm()) +
-                 " != 0 (B^1 must cancel G^2's bias at the target)");
+      uncertified("gaussians",
+                  "condition (a) of Theorem 1: the target is not in Omega^1 and D "
+                  "(region " +
+                      std::to_string(e.region) + ")");
+    } else if (!(e.velocity.cwiseAbs().maxCoeff() <= 1e-9 * std::max(scale, 1e-300))) {
+      uncertified(gaussian_field(0, "B"),
+                  "condition (a) of Theorem 1: f(0) = " + number_text(e.velocity.norm()) +
+                      " != 0 (B^1 must cancel G^2's bias at the target)");
     }
   }
 
@@ -255,18 +261,18 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
   sample_conditions(model, options, sampler);
   ValidationReport& report = sampler.report;
   const StatedCertificate stated = stated_certificate(model);
-  if (!report.sampled_summary.empty()) {
-    report.certificate_field = "gaussians";
-    report.certificate_problem = report.sampled_summary;
-  } else if (stated.present && !stated.holds) {
-    report.certificate_field = stated.field;
-    report.certificate_problem =
-        "the training report states that the certificate does not hold: " + stated.why;
-  } else if (!stated.present && options.samples_per_gaussian <= 0) {
-    report.certificate_field = "report.validation";
-    report.certificate_problem =
-        "no certificate: the file has no training validation and the sampled checks were skipped";
+  if (!report.sampled_summary.empty()) uncertified("gaussians", report.sampled_summary);
+  if (stated.present && !stated.holds) {
+    uncertified(stated.field,
+                "the training report states that the certificate does not hold: " + stated.why);
   }
+  if (!stated.present && options.samples_per_gaussian <= 0) {
+    uncertified("report.validation",
+                "no certificate: the file has no training validation and "
+                "the sampled checks were skipped");
+  }
+  report.certificate_field = certificate_field;
+  report.certificate_problem = certificate_problem;
   if (!report.certificate_problem.empty() && options.require_certificate) {
     refuse(report.certificate_field, report.certificate_problem);
   }

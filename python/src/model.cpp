@@ -142,9 +142,8 @@ py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py
 std::string codegen(const ModelHandle& h, const std::string& name, const std::string& scalar,
                     int check_samples, bool allow_uncertified) {
   if (const auto problem = codegen::model_name_problem(name)) {
-    throw model::InputError("name", 0, "",
-                            model::printable(name) + " cannot name the model's namespace: " +
-                                *problem);
+    throw model::InputError(
+        "name", 0, "", model::printable(name) + " cannot name the model's namespace: " + *problem);
   }
   if (scalar != "double" && scalar != "float") {
     throw model::InputError("scalar", 0, "", "'" + scalar + "' is neither double nor float");

@@ -3,6 +3,7 @@
 # GNU++17: a name is either refused with a clear message or compiles. GOOD names must be
 # accepted (so that the compile checks something). Variables: BMDS, MODEL, CXX, RUNTIME_INCLUDE,
 # EIGEN_INCLUDE, HEADERS (standard_headers.txt), WORK, NAMES and GOOD (;-lists).
+cmake_policy(SET CMP0057 NEW)  # if(... IN_LIST ...)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 file(STRINGS ${HEADERS} _lines REGEX "^[a-z]")

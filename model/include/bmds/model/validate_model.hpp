@@ -32,14 +32,15 @@ struct ValidationReport {
   std::string certificate_field;  ///< the field certificate_problem is about
 };
 
-/// Structure (dimensions, finiteness; read_model_file did the shapes), Sigma^k symmetric and
-/// SPD, Sxx^k SPD, v^k unit, A^k = Svx^k (Sxx^k)^-1 and B^k = mu_v^k - A^k mu_x^k for k > 1,
-/// mu_x^1 = 0, delta > 0, alpha in (0, 1]; Theorem 1 (a) f(0) = 0 with 0 in Omega^1 and D,
-/// (e) the symmetric part of A^1 negative definite; and on sampled points (b) and (c) as the
-/// trainer states them (docs/codegen.md), counted in the report. The certificate holds when
-/// no sampled point fails and the training report (when the file has one) states that its own
-/// validation passed; otherwise the model is refused unless !options.require_certificate.
-/// `file` is used in messages only.
+/// A malformed model is always refused: structure (dimensions, finiteness; read_model_file did
+/// the shapes), Sigma^k symmetric and SPD, Sxx^k SPD, v^k unit, A^k = Svx^k (Sxx^k)^-1 and
+/// B^k = mu_v^k - A^k mu_x^k for k > 1, mu_x^1 = 0, delta > 0, alpha in (0, 1]. The
+/// certificate holds when Theorem 1 (a) f(0) = 0 with 0 in Omega^1 and D, (e) the symmetric
+/// part of A^1 negative definite, and (b) and (c) on sampled points as the trainer states them
+/// (docs/codegen.md, counted in the report) hold, and the training report (when the file has
+/// one) states that its own validation passed; otherwise the model is refused unless
+/// !options.require_certificate (then report.certificate_problem says why). `file` is used in
+/// messages only.
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options = {});
 
