@@ -164,12 +164,19 @@ if(TARGET bmds)
     -DOUT=${_out}/bad.hpp -DNAME=bad -DSCALAR=double
     "-DEXPECT_ERROR=bad_sigma_d2_k8.json: field 'gaussians\\[3\\].sigma': not positive definite"
     -P ${_cli})
-  add_test(NAME codegen_cli_refuses_uncertified_model COMMAND ${CMAKE_COMMAND}
+  # More than 1% of the sampled points fail (b): uncertified, refused unless allowed; --strict
+  # refuses any sampled failure.
+  add_test(NAME codegen_cli_strict_refuses_unstable_model COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
+    -DOUT=${_out}/unstable_strict.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--strict
+    "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails"
+    -P ${_cli})
+  add_test(NAME codegen_cli_refuses_sampled_violations COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
     -DOUT=${_out}/unstable.hpp -DNAME=unstable -DSCALAR=double
     "-DEXPECT_ERROR=random_d3_k6.json: field 'gaussians': condition \\(b\\) of Theorem 1 fails.*refused: the model's stability certificate does not hold"
     -P ${_cli})
-  add_test(NAME codegen_cli_allow_uncertified_warns COMMAND ${CMAKE_COMMAND}
+  add_test(NAME codegen_cli_allow_uncertified_sampled_warns COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/random_d3_k6.json
     -DOUT=${_out}/unstable_lenient.hpp -DNAME=unstable -DSCALAR=double -DEXTRA=--allow-uncertified
     "-DEXPECT_WARNING=warning: .*random_d3_k6.json: condition \\(b\\) of Theorem 1 fails" -P ${_cli})
@@ -197,7 +204,6 @@ if(TARGET bmds)
     -DOUT=${_out}/malformed_certificate.hpp -DNAME=chain2 -DSCALAR=double
     "-DCERTIFICATE={\"holds\": \"yes\"}"
     "-DEXPECT_ERROR=field 'report.certificate.holds': must be true or false" -P ${_cli})
-@@MAIN-END@@
   # --name: each name either refused with a clear message or compiling after every standard
   # header (C++17 and GNU++17); and the reserved list covers this compiler's headers.
   set(_reserved_dir ${PROJECT_SOURCE_DIR}/codegen/reserved_names)

@@ -421,11 +421,13 @@ TEST_CASE("a model whose certificate fails is refused by codegen unless the user
   CHECK(insisted.exit_code == 0);
   CHECK(insisted.err.find("warning") != std::string::npos);
   CHECK(fs::exists(out));
-  // A training report that states a failed validation is refused as well.
-  const std::string stated = edited_model(
-      dir, "stated.json", [](nlohmann::json& m) { m["report"]["validation"]["b"]["failed"] = 3; });
-  require_refusal(run_bmds({"codegen", stated, "-o", dir.file("s.hpp"), "--name", "s"}),
-                  {"field 'report.validation.b.failed'", "3 of", "certificate does not hold"});
+  // A training report that states its certificate does not hold is refused as well.
+  const std::string stated = edited_model(dir, "stated.json", [](nlohmann::json& m) {
+    m["report"]["certificate"] = {{"holds", false}, {"reason", "(b) fails at 3 points"}};
+  });
+  require_refusal(
+      run_bmds({"codegen", stated, "-o", dir.file("s.hpp"), "--name", "s"}),
+      {"field 'report.certificate.holds'", "(b) fails at 3 points", "certificate does not hold"});
   // The unedited model is certified: the control that the refusals above are about the edits.
   const ProgramResult control =
       run_bmds({"codegen", example_model(), "-o", dir.file("ok.hpp"), "--name", "ok"});

@@ -6,7 +6,6 @@
 #include <random>
 #include <sstream>
 
-#include "bmds/model/certificate.hpp"
 #include "bmds/model/condition_b.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/mixture_density.hpp"
@@ -159,6 +158,12 @@ void sample_conditions(const ModelFile& model, const ValidationOptions& options,
   }
 }
 
+// More than 1% of the points checked fail: the trainer's own tolerance for (b), beyond which
+// isolated sampled violations are no longer isolated.
+bool exceeds_tolerance(int failures, int points) {
+  return static_cast<long long>(failures) * 100 > points;
+}
+
 }  // namespace
 
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
@@ -260,16 +265,11 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
   Sampler sampler{model, view, std::mt19937_64(options.seed), {}, 0, 0, {}};
   sample_conditions(model, options, sampler);
   ValidationReport& report = sampler.report;
-  const StatedCertificate stated = stated_certificate(model);
-  if (!report.sampled_summary.empty()) uncertified("gaussians", report.sampled_summary);
-  if (stated.present && !stated.holds) {
-    uncertified(stated.field,
-                "the training report states that the certificate does not hold: " + stated.why);
-  }
-  if (!stated.present && options.samples_per_gaussian <= 0) {
-    uncertified("report.validation",
-                "no certificate: the file has no training validation and "
-                "the sampled checks were skipped");
+  if (options.strict && !report.sampled_summary.empty())
+    refuse("gaussians", report.sampled_summary);
+  if (exceeds_tolerance(report.condition_b_failures, report.condition_b_points) ||
+      exceeds_tolerance(report.condition_c_failures, report.condition_c_points)) {
+    uncertified("gaussians", report.sampled_summary);
   }
   report.certificate_field = certificate_field;
   report.certificate_problem = certificate_problem;

@@ -140,7 +140,7 @@ py::array_t<double> rollout(const ModelHandle& h, const Array& x0, double dt, py
 }
 
 std::string codegen(const ModelHandle& h, const std::string& name, const std::string& scalar,
-                    int check_samples, bool allow_uncertified) {
+                    int check_samples, bool strict, bool allow_uncertified) {
   if (const auto problem = codegen::model_name_problem(name)) {
     throw model::InputError(
         "name", 0, "", model::printable(name) + " cannot name the model's namespace: " + *problem);
@@ -151,6 +151,7 @@ std::string codegen(const ModelHandle& h, const std::string& name, const std::st
   if (check_samples < 0) throw model::InputError("check_samples", 0, "", "must be >= 0");
   model::ValidationOptions validation;
   validation.samples_per_gaussian = check_samples;
+  validation.strict = strict;
   validation.require_certificate = !allow_uncertified;
   codegen::HeaderOptions options;
   options.name = name;
@@ -165,6 +166,10 @@ std::string codegen(const ModelHandle& h, const std::string& name, const std::st
   if (!checked.report.certificate_problem.empty()) {
     const std::string warning = h.origin + ": " + checked.report.certificate_problem +
                                 " (the header is returned because of allow_uncertified=True)";
+    py::module_::import("warnings").attr("warn")(warning);
+  } else if (!checked.report.sampled_summary.empty()) {
+    const std::string warning = h.origin + ": " + checked.report.sampled_summary +
+                                " (the header is returned; strict=True refuses such a model)";
     py::module_::import("warnings").attr("warn")(warning);
   }
   return checked.text;
@@ -227,7 +232,8 @@ void add_model(py::module_& m) {
            "Explicit Euler from x0 (integrate_step, as the Stepper does): (steps + 1) x d "
            "states; |f| limited to max_speed when > 0.")
       .def("codegen", &codegen, py::arg("name"), py::arg("scalar") = "double",
-           py::arg("check_samples") = 200, py::arg("allow_uncertified") = false,
+           py::arg("check_samples") = 200, py::arg("strict") = false,
+           py::arg("allow_uncertified") = false,
            "The constexpr C++17 header `bmds codegen --name NAME --scalar SCALAR` writes.")
       .def("__repr__", [](const ModelHandle& h) {
         return "<bmds.Model " + h.origin + ": d = " + std::to_string(h.file.dim) +

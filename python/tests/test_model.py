@@ -191,5 +191,7 @@ def test_codegen_refuses_what_the_tool_refuses(chain, tmp_path):
     unstable = bmds.Model.load(str(DATA / "random_d3_k6.json"))
     with pytest.raises(bmds.InputError, match=r"condition \(b\) of Theorem 1 fails"):
         unstable.codegen("unstable")
+    with pytest.raises(bmds.InputError, match=r"condition \(b\) of Theorem 1 fails"):
+        unstable.codegen("unstable", strict=True, allow_uncertified=True)
     with pytest.warns(UserWarning, match=r"condition \(b\) of Theorem 1 fails"):
         unstable.codegen("unstable", allow_uncertified=True)

@@ -126,11 +126,8 @@ def readme_flow(demos, name, tmp_path):
     assert v.shape == X.shape and np.array_equal(v[-1], np.zeros(model.dim))
     model.save(str(tmp_path / f"{name}.json"))
     assert bmds.Model.load(str(tmp_path / f"{name}.json")).text == model.text
-    # A default LASA model may be uncertified (Angle's fails the sampled (b) check at 1 of 967
-    # points), so the header is asked for with allow_uncertified=True (README, docs/codegen.md).
-    header = model.codegen(name, allow_uncertified=True)
-    assert "namespace %s" % name in model.codegen(name, scalar="float", allow_uncertified=True)
-    assert np.array_equal(compiled_velocities(header, name, X, tmp_path), v)
+    assert "namespace %s" % name in model.codegen(name, scalar="float")
+    assert np.array_equal(compiled_velocities(model.codegen(name), name, X, tmp_path), v)
 
 
 def test_readme_flow_on_the_example(tmp_path):

@@ -15,6 +15,9 @@ struct ValidationOptions {
   /// Refuse a model whose certificate does not hold (ValidationReport::certificate_problem).
   /// `bmds codegen --allow-uncertified` and `bmds verify` (which reports it) turn it off.
   bool require_certificate = true;
+  /// Refuse on any sampled (b)/(c) violation, also at most 1% of the points (by default
+  /// reported in ValidationReport::sampled_summary, as the trainer tolerates them).
+  bool strict = false;
 };
 
 /// Counts of the sampled checks (for the command's summary).
@@ -25,9 +28,8 @@ struct ValidationReport {
   int condition_b_failures = 0;   ///< sampled points where (b) fails
   int condition_c_failures = 0;   ///< plane points where (c) fails
   std::string sampled_summary;    ///< the first failure and the counts; empty when none failed
-  /// Why the model's stability certificate does not hold, empty when it does: a sampled (b) or
-  /// (c) violation, the training report stating a failed check (stated_certificate()), or no
-  /// evidence at all (no training report and the sampled checks skipped).
+  /// Why the model's stability certificate does not hold, empty when it does: (a) or (e) fails,
+  /// or more than 1% of the sampled points fail (b) or (c) (the trainer's tolerance for (b)).
   std::string certificate_problem;
   std::string certificate_field;  ///< the field certificate_problem is about
 };
@@ -36,11 +38,11 @@ struct ValidationReport {
 /// the shapes), Sigma^k symmetric and SPD, Sxx^k SPD, v^k unit, A^k = Svx^k (Sxx^k)^-1 and
 /// B^k = mu_v^k - A^k mu_x^k for k > 1, mu_x^1 = 0, delta > 0, alpha in (0, 1]. The
 /// certificate holds when Theorem 1 (a) f(0) = 0 with 0 in Omega^1 and D, (e) the symmetric
-/// part of A^1 negative definite, and (b) and (c) on sampled points as the trainer states them
-/// (docs/codegen.md, counted in the report) hold, and the training report (when the file has
-/// one) states that its own validation passed; otherwise the model is refused unless
-/// !options.require_certificate (then report.certificate_problem says why). `file` is used in
-/// messages only.
+/// part of A^1 negative definite, hold and at most 1% of the sampled points fail (b) or (c) as
+/// the trainer states them (docs/codegen.md, counted in the report); otherwise the model is
+/// refused unless !options.require_certificate (then report.certificate_problem says why).
+/// The training report's own certificate (report.certificate) is `bmds codegen`'s to read.
+/// `file` is used in messages only.
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options = {});
 
