@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(bmds_model STATIC
   src/atomic_write.cpp
+  src/field_digest.cpp
   src/mixture_density.cpp
   src/model_file.cpp
   src/packed_model.cpp

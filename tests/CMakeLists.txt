@@ -15,6 +15,7 @@ function(bmds_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE bmds_catch_main ${ARG_LIBS} bmds::warnings)
+  target_compile_features(${name} PRIVATE cxx_std_17)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE BMDS_TEST_SKIP_MARKER="${BMDS_TEST_SKIP_MARKER}")
   set(_properties ENVIRONMENT "${BMDS_TEST_ENV}" SKIP_REGULAR_EXPRESSION "${BMDS_TEST_SKIP_MARKER}")
@@ -186,7 +187,7 @@ if(TARGET bmds)
   add_test(NAME codegen_cli_refuses_uncertified_model COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json
     -DOUT=${_out}/uncertified.hpp -DNAME=chain2 -DSCALAR=double "-DCERTIFICATE=${_uncertified}"
-    "-DEXPECT_ERROR=field 'report.certificate.holds': the model's stability certificate does not hold: '\\(b\\) fails at 30 validation points'; refused \\(--allow-uncertified"
+    "-DEXPECT_ERROR=field 'report.certificate.holds': the training certificate does not hold: '\\(b\\) fails at 30 validation points'; refused: the model's stability certificate does not hold \\(--allow-uncertified"
     -P ${_cli})
   add_test(NAME codegen_cli_allow_uncertified_warns COMMAND ${CMAKE_COMMAND}
     -DBMDS=$<TARGET_FILE:bmds> -DMODEL=${BMDS_TEST_DATA_DIR}/chain_d2_k8.json

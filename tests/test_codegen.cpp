@@ -108,8 +108,8 @@ TEST_CASE("hex literals parse back to the same bits (double and float, subnormal
     REQUIRE(same_bits(std::strtod(ftext.c_str(), nullptr), f));
   }
   CHECK_THROWS_AS(bmds::codegen::hex_literal(std::nan("")), std::invalid_argument);
-  CHECK_THROWS_AS(bmds::codegen::hex_literal(INFINITY), std::invalid_argument);
-  CHECK_THROWS_AS(bmds::codegen::hex_literal(-INFINITY), std::invalid_argument);
+  CHECK_THROWS_AS(bmds::codegen::hex_literal(HUGE_VAL), std::invalid_argument);
+  CHECK_THROWS_AS(bmds::codegen::hex_literal(-HUGE_VAL), std::invalid_argument);
 }
 
 TEST_CASE("the golden headers are exactly what the generator emits today (drift test)") {

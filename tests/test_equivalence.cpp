@@ -41,7 +41,8 @@ Comparison compare(const View& generated, const std::string& file, std::uint64_t
   const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
   const auto packed = bmds::model::pack_model(model);
   const auto trainer_view = packed.view();
-  const bmds::test::RoundingBounds rounding(model, std::numeric_limits<Scalar>::epsilon() / 2);
+  const bmds::test::RoundingBounds rounding(
+      model, static_cast<double>(std::numeric_limits<Scalar>::epsilon()) / 2);
   const auto states = bmds::test::sample_states(model, kStates, seed, is_double ? 1e150 : 1e30);
   Comparison c;
   for (const auto& state : states) {

@@ -7,6 +7,7 @@
 #include <zlib.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -348,7 +349,7 @@ TEST_CASE("a demo longer than the sample limit is refused on the line that excee
 
 namespace {
 
-// example_trained.json (a model the trainer wrote, whose certificate holds) edited by `edit`.
+// example_trained.json (an older trainer wrote it: it states no certificate) edited by `edit`.
 std::string edited_model(const TempDir& dir, const std::string& name,
                          const std::function<void(nlohmann::json&)>& edit) {
   nlohmann::json doc = nlohmann::json::parse(bmds::test::slurp(example_model()));
@@ -407,32 +408,74 @@ TEST_CASE("integers in a model file are range-checked before they are narrowed")
   CHECK_FALSE(fs::exists(dir.file("d.hpp")));
 }
 
+namespace {
+
+// A model `bmds train` wrote (three demos of one curve), whose certificate holds.
+std::string certified_model(const TempDir& dir) {
+  std::vector<std::string> args = {"train"};
+  for (int demo = 0; demo < 3; ++demo) {
+    std::string csv = "t,x1,x2\n";
+    for (int i = 0; i < 60; ++i) {
+      const double s = 1.0 - i / 59.0;
+      const double bend = (1.0 + 0.1 * demo) * s * (1.0 - s);
+      csv += std::to_string(i * 0.02) + "," + std::to_string(3 * s) + "," +
+             std::to_string(s + bend) + "\n";
+    }
+    args.push_back(dir.write("demo" + std::to_string(demo) + ".csv", csv));
+  }
+  const std::string model = dir.file("certified.json");
+  args.insert(args.end(), {"-o", model});
+  const ProgramResult trained = run_bmds(args);
+  INFO(trained.err);
+  REQUIRE(trained.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(bmds::test::slurp(model));
+  REQUIRE(doc["report"]["certificate"]["holds"] == true);
+  REQUIRE(doc["report"]["certificate"]["field_sha256"].is_string());
+  return model;
+}
+
+}  // namespace
+
 TEST_CASE("a model whose certificate fails is refused by codegen unless the user insists") {
   TempDir dir;
-  // delta = 5e-324: D becomes (nearly) the whole space and the dynamics there cycle.
-  const std::string tiny =
-      edited_model(dir, "tiny_delta.json", [](nlohmann::json& m) { m["delta"] = 5e-324; });
+  const std::string certified = certified_model(dir);
+  const auto edit = [&](const std::string& name, const std::function<void(nlohmann::json&)>& f) {
+    nlohmann::json doc = nlohmann::json::parse(bmds::test::slurp(certified));
+    f(doc);
+    return dir.write(name, doc.dump(1));
+  };
+  // The unedited model is certified: the control that the refusals below are about the edits.
+  const ProgramResult control =
+      run_bmds({"codegen", certified, "-o", dir.file("ok.hpp"), "--name", "ok"});
+  INFO(control.err);
+  CHECK(control.exit_code == 0);
+  // delta = 5e-324: D becomes (nearly) the whole space and the dynamics there cycle; the
+  // certificate was issued for the trained delta, so it no longer covers the model.
+  const std::string tiny = edit("tiny_delta.json", [](nlohmann::json& m) { m["delta"] = 5e-324; });
   const std::string out = dir.file("tiny.hpp");
   require_refusal(run_bmds({"codegen", tiny, "-o", out, "--name", "tiny"}),
-                  {"tiny_delta.json", "certificate does not hold", "--allow-uncertified"});
+                  {"tiny_delta.json", "field 'report.certificate.field_sha256'",
+                   "changed after training", "--allow-uncertified"});
   CHECK_FALSE(fs::exists(out));
   const ProgramResult insisted =
       run_bmds({"codegen", tiny, "-o", out, "--name", "tiny", "--allow-uncertified"});
   CHECK(insisted.exit_code == 0);
   CHECK(insisted.err.find("warning") != std::string::npos);
   CHECK(fs::exists(out));
+  // Any edit of the field's numbers counts, however small.
+  const std::string nudged = edit("nudged.json", [](nlohmann::json& m) {
+    m["gaussians"][1]["mu"][0] = std::nextafter(m["gaussians"][1]["mu"][0].get<double>(), 1e9);
+  });
+  require_refusal(run_bmds({"codegen", nudged, "-o", dir.file("n.hpp"), "--name", "n"}),
+                  {"nudged.json", "field 'report.certificate.field_sha256'"});
   // A training report that states its certificate does not hold is refused as well.
-  const std::string stated = edited_model(dir, "stated.json", [](nlohmann::json& m) {
-    m["report"]["certificate"] = {{"holds", false}, {"reason", "(b) fails at 3 points"}};
+  const std::string stated = edit("stated.json", [](nlohmann::json& m) {
+    m["report"]["certificate"]["holds"] = false;
+    m["report"]["certificate"]["reason"] = "(b) fails at 3 points";
   });
   require_refusal(
       run_bmds({"codegen", stated, "-o", dir.file("s.hpp"), "--name", "s"}),
       {"field 'report.certificate.holds'", "(b) fails at 3 points", "certificate does not hold"});
-  // The unedited model is certified: the control that the refusals above are about the edits.
-  const ProgramResult control =
-      run_bmds({"codegen", example_model(), "-o", dir.file("ok.hpp"), "--name", "ok"});
-  INFO(control.err);
-  CHECK(control.exit_code == 0);
   // verify runs the same validator: the failed certificate is a failed check (exit 1).
   const ProgramResult verified = run_bmds({"verify", tiny, "--fine-grid", "0", "--random", "16"});
   CHECK(verified.exit_code == 1);

@@ -73,12 +73,13 @@ Counts sweep(const View& model) {
         const long double speed = norm_of(step.evaluation.velocity);
         INFO("excess in eps: " << static_cast<double>(
                  (speed / static_cast<long double>(limit) - 1) / static_cast<long double>(eps)));
-        REQUIRE(speed <= static_cast<long double>(limit) * (1 + 4 * eps));
+        REQUIRE(speed <= static_cast<long double>(limit) * (1 + 4 * static_cast<long double>(eps)));
         for (int i = 0; i < View::Dim; ++i) REQUIRE(std::isfinite(step.next[i]));
         if (norm_of(e.velocity) > static_cast<long double>(std::numeric_limits<Scalar>::max())) {
           // |f| itself is beyond the largest finite value: still limited to the limit, not to 0.
           REQUIRE(step.speed_limited);
-          REQUIRE(speed >= static_cast<long double>(limit) * (1 - 4 * eps));
+          REQUIRE(speed >=
+                  static_cast<long double>(limit) * (1 - 4 * static_cast<long double>(eps)));
           ++counts.limited_at_overflow;
         }
       }

@@ -91,7 +91,7 @@ TEMPLATE_TEST_CASE("condition (b) of Theorem 1 holds on sampled points of D", ""
     constexpr int d = View::Dim;
     INFO(file << ", seed " << seed);
     const auto model = bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/" + file);
-    const double u = std::numeric_limits<S>::epsilon() / 2;
+    const double u = static_cast<double>(std::numeric_limits<S>::epsilon()) / 2;
     const bmds::test::RoundingBounds rounding(model, u);
     int judged = 0;
     for (const auto& state : bmds::test::sample_states(model, 20000, seed, 1e3)) {

@@ -6,7 +6,6 @@
 
 #include "bmds/codegen/checked_header.hpp"
 #include "bmds/model/atomic_write.hpp"
-#include "bmds/model/input_error.hpp"
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/printable.hpp"
 #include "bmds/model/read_file.hpp"
@@ -26,37 +25,11 @@ struct CodegenArgs {
   bool allow_uncertified = false;
 };
 
-// The training certificate the model file states (report.certificate, docs/model-format.md).
-// A model that says it does not hold is refused unless allowed; returns why it does not hold
-// (for the warning), empty when it holds or the file carries none.
-std::string check_certificate(const model::ModelFile& model, const std::string& path,
-                              bool allow_uncertified) {
-  if (!model.report.contains("certificate")) return {};
-  const nlohmann::json& c = model.report["certificate"];
-  const char* field = "report.certificate.holds";
-  if (!c.is_object() || !c.contains("holds") || !c["holds"].is_boolean()) {
-    throw model::InputError(path, 0, field, "must be true or false");
-  }
-  if (c["holds"].get<bool>()) return {};
-  std::string why = "the model's stability certificate does not hold";
-  if (c.contains("reason") && c["reason"].is_string()) {
-    why += ": " + model::printable(c["reason"].get<std::string>(), 200);
-  }
-  if (!allow_uncertified) {
-    throw model::InputError(path, 0, field,
-                            why +
-                                "; refused (--allow-uncertified, ALLOW_UNCERTIFIED in "
-                                "bm_add_model, writes the header anyway)");
-  }
-  return why;
-}
-
 int run_codegen(const CodegenArgs& args) {
   model::check_output_path(args.output_path, {args.model_path});
   // One read: the header's hash is of the very bytes that were validated.
   const std::string bytes = model::read_file(args.model_path, model::kMaxModelFileBytes);
   const model::ModelFile model = model::parse_model_file(bytes, args.model_path);
-  const std::string uncertified = check_certificate(model, args.model_path, args.allow_uncertified);
   model::ValidationOptions validation;  // the validator `bmds verify` runs, with its options
   validation.samples_per_gaussian = args.check_samples;
   validation.strict = args.strict;
@@ -77,10 +50,6 @@ int run_codegen(const CodegenArgs& args) {
   } else if (!report.sampled_summary.empty()) {
     std::cerr << "bmds codegen: warning: " << args.model_path << ": " << report.sampled_summary
               << " (at most 1% of the points: the header is written; --strict refuses it)\n";
-  }
-  if (!uncertified.empty()) {
-    std::cerr << "bmds codegen: warning: " << args.model_path << ": " << uncertified
-              << " (the header is written because of --allow-uncertified)\n";
   }
   std::cerr << "bmds codegen: " << args.output_path << ": namespace " << args.name
             << ", d = " << model.dim << ", K = " << model.gaussians.size() << ", " << args.scalar

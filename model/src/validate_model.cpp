@@ -7,9 +7,11 @@
 #include <sstream>
 
 #include "bmds/model/condition_b.hpp"
+#include "bmds/model/field_digest.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/mixture_density.hpp"
 #include "bmds/model/packed_model.hpp"
+#include "bmds/model/printable.hpp"
 #include "bmds/runtime/evaluate.hpp"
 
 namespace bmds::model {
@@ -164,6 +166,37 @@ bool exceeds_tolerance(int failures, int points) {
   return static_cast<long long>(failures) * 100 > points;
 }
 
+struct CertificateProblem {
+  std::string field, problem;  // empty problem: none
+};
+
+// The certificate the training report states (report.certificate, docs/model-format.md): that
+// it holds, and that it was issued for this very field (field_sha256). A file without one
+// (written by hand, or by an older trainer) states nothing: the sampled checks alone judge it.
+CertificateProblem stated_certificate(const ModelFile& model, const std::string& file) {
+  if (!model.report.is_object() || !model.report.contains("certificate")) return {};
+  const nlohmann::json& c = model.report["certificate"];
+  if (!c.is_object() || !c.contains("holds") || !c["holds"].is_boolean()) {
+    throw InputError(file, 0, "report.certificate.holds", "must be true or false");
+  }
+  if (!c["holds"].get<bool>()) {
+    std::string why = "the training certificate does not hold";
+    if (c.contains("reason") && c["reason"].is_string()) {
+      why += ": " + printable(c["reason"].get<std::string>(), 200);
+    }
+    return {"report.certificate.holds", why};
+  }
+  if (!c.contains("field_sha256")) return {};
+  const char* field = "report.certificate.field_sha256";
+  if (!c["field_sha256"].is_string()) throw InputError(file, 0, field, "must be a string");
+  if (c["field_sha256"].get<std::string>() != field_digest(model)) {
+    return {field,
+            "the certificate was issued for another field: the model's numbers were changed "
+            "after training"};
+  }
+  return {};
+}
+
 }  // namespace
 
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
@@ -236,6 +269,8 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
     certificate_field = field;
     certificate_problem = problem;
   };
+  const CertificateProblem stated = stated_certificate(model, file);
+  if (!stated.problem.empty()) uncertified(stated.field, stated.problem);
   if (!(max_eig < 0)) {
     uncertified(gaussian_field(0, "A"),
                 "condition (e) of Theorem 1 fails: the symmetric part of A^1 has eigenvalue " +

@@ -47,7 +47,7 @@ inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::
   for (int k = 1; k < num_k; ++k) {
     if (log_n[static_cast<std::size_t>(k)] > log_n[static_cast<std::size_t>(nearest)]) nearest = k;
   }
-  double second = -INFINITY;
+  double second = -HUGE_VAL;
   r.nearest = nearest;
   r.second = nearest;
   for (int k = 0; k < num_k; ++k) {
@@ -84,7 +84,7 @@ inline OracleResult oracle_evaluate(const model::ModelFile& model, const Eigen::
     r.plane_gap = along / (x.norm() + g.mu.head(d).norm());
     if (along > 0) region = nearest - 1;
   } else {
-    r.plane_gap = INFINITY;
+    r.plane_gap = HUGE_VAL;
   }
   r.region = region + 1;
   const auto& lo = model.gaussians[static_cast<std::size_t>(region)];

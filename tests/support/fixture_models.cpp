@@ -63,7 +63,7 @@ void finish_first(model::ModelFile& model, const MatrixXd& sxx1, const MatrixXd&
 // delta = alpha * min of p over points along the chain (stand-ins for training points).
 void set_domain(model::ModelFile& model, double alpha) {
   const int d = model.dim;
-  double min_p = INFINITY;
+  double min_p = HUGE_VAL;
   for (std::size_t k = 0; k + 1 < model.gaussians.size(); ++k) {
     for (int t = 0; t <= 4; ++t) {
       const VectorXd x =

@@ -83,7 +83,7 @@ class RoundingBounds {
     b.nearest = err[static_cast<std::size_t>(oracle.nearest)] +
                 err[static_cast<std::size_t>(oracle.second)];
     // D: log p = log_max + log sum exp(l_k - log_max), its error the weighted mean of the E_k.
-    double log_max = -INFINITY;
+    double log_max = -HUGE_VAL;
     for (double l : log_n) log_max = std::max(log_max, l);
     double sum = 0, weighted = 0;
     for (int k = 0; k < num_k; ++k) {

@@ -33,7 +33,7 @@ inline std::vector<Eigen::VectorXd> sample_states(const model::ModelFile& model,
   std::mt19937_64 rng(seed);
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
-  Eigen::VectorXd lo = Eigen::VectorXd::Constant(d, INFINITY), hi = -lo;
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(d, HUGE_VAL), hi = -lo;
   for (const auto& g : model.gaussians) {
     lo = lo.cwiseMin(g.mu.head(d));
     hi = hi.cwiseMax(g.mu.head(d));

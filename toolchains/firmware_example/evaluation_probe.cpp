@@ -22,14 +22,20 @@
 
 // Marker functions: the plugin keys on their first instruction. noipa (GCC): never inlined,
 // never analysed as side-effect free, so neither they nor the probe calls can be dropped.
-extern "C" __attribute__((noipa)) void bmds_probe_begin() {
+// Clang has no noipa: noinline, and the asm barriers keep the calls.
+#if defined(__clang__)
+#define BMDS_PROBE_OPAQUE __attribute__((noinline))
+#else
+#define BMDS_PROBE_OPAQUE __attribute__((noipa))
+#endif
+extern "C" BMDS_PROBE_OPAQUE void bmds_probe_begin() {
 #ifdef BMDS_PROBE_CALLGRIND
   CALLGRIND_ZERO_STATS;
   CALLGRIND_TOGGLE_COLLECT;  // on (the run starts with --collect-atstart=no)
 #endif
   __asm__ volatile("" ::: "memory");
 }
-extern "C" __attribute__((noipa)) void bmds_probe_end() {
+extern "C" BMDS_PROBE_OPAQUE void bmds_probe_end() {
 #ifdef BMDS_PROBE_CALLGRIND
   CALLGRIND_TOGGLE_COLLECT;  // off
   CALLGRIND_DUMP_STATS;
@@ -43,7 +49,7 @@ constexpr int kCalibrationPairs = 16;
 constexpr int kTargetStatesPerModel = 1024;  // every state for d = 2, every 4th for d = 6
 
 template <typename View>
-__attribute__((noipa)) void evaluate_probe(
+BMDS_PROBE_OPAQUE void evaluate_probe(
     const View& model, const bmds::StateVector<typename View::Scalar, View::Dim>& xi,
     bmds::Evaluation<typename View::Scalar, View::Dim>* out) noexcept {
   *out = bmds::evaluate(model, xi);
@@ -57,7 +63,7 @@ constexpr std::uint32_t kPaint = 0xdeadbeefu;
 /// stack pointer, evaluate, find the lowest overwritten word. Bare metal without interrupts:
 /// nothing else writes below the stack pointer.
 template <typename View>
-__attribute__((noipa)) int measure_stack_bytes(
+BMDS_PROBE_OPAQUE int measure_stack_bytes(
     const View& model, const bmds::StateVector<typename View::Scalar, View::Dim>& xi) noexcept {
   std::uint32_t* sp;
   __asm__ volatile("mov %0, sp" : "=r"(sp));

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <sstream>
 
+#include "bmds/model/field_digest.hpp"
 #include "bmds/trainer/band_selection.hpp"
 #include "bmds/trainer/check_set.hpp"
 #include "bmds/trainer/initial_model.hpp"
@@ -148,6 +149,8 @@ model::ModelFile model_file(const PreprocessedDemos& pre, const Mixture& final_m
   file.gaussians = final_model.gaussians;
   file.field = final_model.packed.field;
   record_training(report, file);
+  // Binds the certificate to these numbers: an edited model is no longer certified.
+  file.report["certificate"]["field_sha256"] = model::field_digest(file);
   return file;
 }
 

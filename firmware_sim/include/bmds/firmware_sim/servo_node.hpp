@@ -127,7 +127,6 @@ class ServoNode {
   double setpoint_rad_, velocity_ff_rad_s_ = 0.0;
   double torque_nm_ = 0.0, integral_nm_ = 0.0;
   double velocity_estimate_rad_s_ = 0.0, last_measured_rad_;
-  double external_torque_nm_ = 0.0;
   std::uint64_t time_us_ = 0, next_control_us_ = 0, next_heartbeat_us_;
   std::uint64_t last_command_us_ = 0, last_bad_frame_report_us_ = 0;
   std::size_t next_push_ = 0;

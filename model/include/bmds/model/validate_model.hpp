@@ -28,8 +28,9 @@ struct ValidationReport {
   int condition_b_failures = 0;   ///< sampled points where (b) fails
   int condition_c_failures = 0;   ///< plane points where (c) fails
   std::string sampled_summary;    ///< the first failure and the counts; empty when none failed
-  /// Why the model's stability certificate does not hold, empty when it does: (a) or (e) fails,
-  /// or more than 1% of the sampled points fail (b) or (c) (the trainer's tolerance for (b)).
+  /// Why the model's stability certificate does not hold, empty when it does: the training
+  /// report says it does not or was issued for other numbers, (a) or (e) fails, or more than 1%
+  /// of the sampled points fail (b) or (c) (the trainer's tolerance for (b)).
   std::string certificate_problem;
   std::string certificate_field;  ///< the field certificate_problem is about
 };
@@ -41,7 +42,8 @@ struct ValidationReport {
 /// part of A^1 negative definite, hold and at most 1% of the sampled points fail (b) or (c) as
 /// the trainer states them (docs/codegen.md, counted in the report); otherwise the model is
 /// refused unless !options.require_certificate (then report.certificate_problem says why).
-/// The training report's own certificate (report.certificate) is `bmds codegen`'s to read.
+/// The training report's own certificate (report.certificate) must hold and carry this
+/// model's field_digest (field_digest.hpp): an edited model has lost its certificate.
 /// `file` is used in messages only.
 ValidationReport validate_model(const ModelFile& model, const std::string& file,
                                 const ValidationOptions& options = {});
