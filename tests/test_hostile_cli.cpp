@@ -14,6 +14,7 @@
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -462,6 +463,22 @@ TEST_CASE("a model whose certificate fails is refused by codegen unless the user
   CHECK(insisted.exit_code == 0);
   CHECK(insisted.err.find("warning") != std::string::npos);
   CHECK(fs::exists(out));
+  // A model that states no certificate is judged by the sampled checks alone, which reach out
+  // to D's edge: the tiny delta fails (b) far from the Gaussians (the control: the trained
+  // delta, equally without a certificate, is written).
+  const auto uncertified = [&](const std::string& name, std::optional<double> delta) {
+    return edit(name, [&](nlohmann::json& m) {
+      m["report"].erase("certificate");
+      if (delta) m["delta"] = *delta;
+    });
+  };
+  require_refusal(run_bmds({"codegen", uncertified("bare_tiny.json", 5e-324), "-o",
+                            dir.file("bt.hpp"), "--name", "bt"}),
+                  {"bare_tiny.json", "condition (b) of Theorem 1 fails", "--allow-uncertified"});
+  const ProgramResult bare = run_bmds(
+      {"codegen", uncertified("bare.json", std::nullopt), "-o", dir.file("b.hpp"), "--name", "b"});
+  INFO(bare.err);
+  CHECK(bare.exit_code == 0);
   // Any edit of the field's numbers counts, however small.
   const std::string nudged = edit("nudged.json", [](nlohmann::json& m) {
     m["gaussians"][1]["mu"][0] = std::nextafter(m["gaussians"][1]["mu"][0].get<double>(), 1e9);

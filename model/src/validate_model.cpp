@@ -121,6 +121,15 @@ struct Sampler {
   }
 };
 
+// How far (in standard deviations of Sxx^k) the samples around G^k reach: 2.5, or out to where
+// G^k alone still holds p at delta (D's edge as seen from G^k), whichever is farther, so that a
+// domain that reaches far beyond its Gaussians is sampled where it reaches.
+double sample_reach(const PackedView& view, int k, const GaussianRecord& g, int d) {
+  const double peak = log_density(view, k, g.mu.head(d).data());
+  const double edge_squared = 2.0 * (peak - view.log_delta_k);
+  return std::max(2.5, edge_squared > 0 ? std::sqrt(edge_squared) : 0.0);
+}
+
 // (b) on samples_per_gaussian points around each Gaussian, (c) on every second one projected
 // onto its plane (docs/codegen.md); the counts and the first failure go into sampler.report.
 void sample_conditions(const ModelFile& model, const ValidationOptions& options, Sampler& sampler) {
@@ -128,9 +137,9 @@ void sample_conditions(const ModelFile& model, const ValidationOptions& options,
   const int d = model.dim;
   const int num_k = static_cast<int>(model.gaussians.size());
   std::normal_distribution<double> normal(0.0, 1.0);
-  std::uniform_real_distribution<double> radius(0.0, 2.5);
   for (int k = 0; k < num_k; ++k) {
     const auto& g = model.gaussians[static_cast<std::size_t>(k)];
+    std::uniform_real_distribution<double> radius(0.0, sample_reach(sampler.view, k, g, d));
     const MatrixXd chol = Eigen::LLT<MatrixXd>(g.sigma.topLeftCorner(d, d)).matrixL();
     const VectorXd mu = g.mu.head(d);
     const MatrixXd projector = MatrixXd::Identity(d, d) - g.v * g.v.transpose();
