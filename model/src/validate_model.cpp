@@ -105,18 +105,25 @@ struct Sampler {
     for (int i = 0; i < d; ++i) x_squared += x[i] * x[i];
     if (x_squared == 0.0) return;  // (a), checked exactly elsewhere
     ++report.condition_b_points;
-    const double value = condition_b(view, subregion_of(e), x, e.velocity.data()).value;
+    double log_n[kPackedMaxK];
+    for (int k = 0; k < view.num_gaussians; ++k) log_n[k] = log_density(view, k, x);
+    const double value = field_condition_b(view, x, log_n, e, 0.0).value;
     if (!(value > 0)) fail('b', x, e.region, value);
   }
 
   // (c): on Phi^k (k > 1) where G^k is the nearest Gaussian, Omega^k's flow crosses along v^k.
+  // kSmooth: on the plane G^k drives Omega^k's pair alone (the one-sided plane blend), and that
+  // pair's dynamics is what (c) is stated for; kPaper: it is f itself.
   void check_c(const double* x, int k) {
     const int d = view.dim;
     const auto e = evaluate_centred(view, x);
     if (e.status != Status::kOk || !e.in_domain || e.region != k + 1) return;
     ++report.condition_c_points;
+    double log_n[kPackedMaxK], f[kMaxDim];
+    for (int j = 0; j < view.num_gaussians; ++j) log_n[j] = log_density(view, j, x);
+    region_velocity(view, subregion_of(e), x, log_n, f);
     double value = 0;
-    for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * e.velocity[i];
+    for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * f[i];
     if (!(value > 0)) fail('c', x, e.region, value);
   }
 };

@@ -169,17 +169,18 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
     const Vec x = table_.points().col(p);
     const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
     const Vec& f = ev.velocity;
-    const Subregion region = subregion_of(ev);
-    if (region.lower == 0 && x.norm() <= tiny) continue;
+    if (subregion_of(ev).lower == 0 && x.norm() <= tiny) continue;
     const long failed_before = result.b.failed;
-    const auto b = model::condition_b(view, region, x.data(), f.data());
+    // kSmooth: f in Eq. 10's subregion at x, or else every subregion taking part in the blend.
+    Subregion worst;
+    const auto b = model::field_condition_b(view, x.data(), log_n.data(), ev, kTolerance, &worst);
     const double relative = tally(result.b, b.value, b.scale);
     if (result.b.failed > failed_before) {
       if (out) out->failed[at] = 1;
       result.b_worst = std::min(result.b_worst, relative);
       if (result.first_failure.empty()) {
         std::ostringstream os;
-        os << "(b): in Omega^" << ev.region << " at xi = (" << x.transpose() << "), f = ("
+        os << "(b): in Omega^" << worst.lower + 1 << " at xi = (" << x.transpose() << "), f = ("
            << f.transpose() << ")";
         result.first_failure = os.str();
       }
@@ -217,16 +218,12 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
       if (nearest != k || !in_domain(view, log_n.data(), nearest)) continue;  // not active here
       Eigen::VectorXd f(d), f_other(d);
       const long failed_before = result.c.failed;
-      if (model.packed.field.smooth) {  // the blended field crosses the plane as one
-        f = evaluate_with_log_densities(view, x.data(), log_n.data()).velocity;
-        tally(result.c, g.v.dot(f), f.norm());
-      } else {
-        const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
-        region_velocity(view, before, x.data(), log_n.data(), f.data());
-        region_velocity(view, past, x.data(), log_n.data(), f_other.data());
-        tally(result.c, g.v.dot(f), f.norm());
-        tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
-      }
+      // kSmooth too: on Phi^k G^k drives only the pair before it (the one-sided plane blend).
+      const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
+      region_velocity(view, before, x.data(), log_n.data(), f.data());
+      region_velocity(view, past, x.data(), log_n.data(), f_other.data());
+      tally(result.c, g.v.dot(f), f.norm());
+      tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
       if (result.c.failed > failed_before &&
           (result.c_failed_planes.empty() || result.c_failed_planes.back() != k)) {
         result.c_failed_planes.push_back(k);

@@ -86,4 +86,43 @@ ConditionB<typename View::Scalar> condition_b(const View& view, Subregion region
   return out;
 }
 
+/// Condition (b) on the field the view describes, at a target-centred x of D where the
+/// evaluation `e` was made from the densities log_n, with the tolerance rule value > tolerance x
+/// scale. kPaper: condition_b of e's subregion on e's velocity. kSmooth (EXTENSION,
+/// docs/interpretation.md): f is a convex combination of subregions' dynamics
+/// (detail::for_each_share), and (b) holds when f passes the (b) of Eq. 10's subregion at x
+/// (e's) or else when every subregion taking part passes its own (b) on its own dynamics; the
+/// result is then the worst of those (the lowest value / scale; a zero scale is the worst).
+/// `from`, when given, receives the subregion the result came from.
+template <typename View>
+ConditionB<typename View::Scalar> field_condition_b(
+    const View& view, const typename View::Scalar* x, const typename View::Scalar* log_n,
+    const Evaluation<typename View::Scalar, View::Dim>& e, typename View::Scalar tolerance,
+    Subregion* from = nullptr) {
+  using Scalar = typename View::Scalar;
+  const ConditionB<Scalar> blend = condition_b(view, subregion_of(e), x, e.velocity.data());
+  if (from) *from = subregion_of(e);
+  if (view.form != FieldForm::kSmooth || blend.value > tolerance * blend.scale) return blend;
+  ConditionB<Scalar> worst;
+  Subregion worst_region;
+  Scalar worst_relative = 0;
+  bool first = true;
+  const int nearest = nearest_gaussian(log_n, view.num_gaussians);
+  bmds::detail::for_each_share(view, x, log_n, nearest, [&](Subregion region, Scalar) {
+    Scalar f[max_dim_of(View::Dim)];
+    region_velocity(view, region, x, log_n, f);
+    const ConditionB<Scalar> b = condition_b(view, region, x, f);
+    const Scalar relative = b.scale > Scalar(0) ? b.value / b.scale : Scalar(-1);
+    if (first || relative < worst_relative) {
+      worst = b;
+      worst_region = region;
+      worst_relative = relative;
+      first = false;
+    }
+  });
+  if (!(worst.value > tolerance * worst.scale)) return blend;  // neither reading holds
+  if (from) *from = worst_region;
+  return worst;
+}
+
 }  // namespace bmds::model

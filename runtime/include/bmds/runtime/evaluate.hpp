@@ -280,9 +280,10 @@ inline Scalar smoothstep(Scalar t) noexcept {
   return t * t * (Scalar(3) - Scalar(2) * t);
 }
 
-/// The share of G^k's weight that has passed its hyperplane: 0 before, 1 past, and in between
-/// across the band |v^k.(x - mu_x^k)| < 1 / plane_slope[k] a smoothstep of the signed distance
-/// (compact: outside the band the rule is exactly the paper's); a step when the slope is 0.
+/// The share of G^k's weight that has passed its hyperplane, one-sided: 0 before the plane and
+/// on it, 1 from 2 / plane_slope[k] past it, a smoothstep of the signed distance in between
+/// (a step at the plane when the slope is 0). On Phi^k itself G^k drives only the pair before
+/// it, as in the paper, so condition (c) there is the paper's.
 template <typename View>
 inline typename View::Scalar past_plane(const View& model, int k,
                                         const typename View::Scalar* x) noexcept {
@@ -295,7 +296,7 @@ inline typename View::Scalar past_plane(const View& model, int k,
   for (int i = 0; i < d; ++i) along += v[i] * (x[i] - mu[i]);
   const Scalar slope = model.plane_slope[k];
   if (slope == Scalar(0)) return along > Scalar(0) ? Scalar(1) : Scalar(0);
-  return smoothstep(Scalar(0.5) * (slope * along + Scalar(1)));
+  return smoothstep(Scalar(0.5) * slope * along);
 }
 
 /// out += weight * (the dynamics of `region`).
@@ -327,13 +328,14 @@ inline typename View::Scalar children_weight(const View& model, int k,
 /// Every Gaussian's posterior h_k = N_k / sum_j N_j (the soft "nearest") is shared between the
 /// subregion past its plane (the pair with its parent), with the weight past_plane(k), and the
 /// subregions before it (the pairs with its children, split by their densities, or its own
-/// dynamics at a start). f_D = sum over subregions of weight x dynamics; with hard planes and a
-/// one-hot posterior this is exactly Eq. 10. Returns sum_k exp(l_k - l_max) over the Gaussians
-/// that take part. Real-time safe.
-template <typename View>
-inline typename View::Scalar blended_velocity(const View& model, const typename View::Scalar* x,
-                                              const typename View::Scalar* log_n, int nearest,
-                                              typename View::Scalar* out) noexcept {
+/// dynamics at a start). Calls visit(region, weight) once for every subregion with a positive
+/// weight (the weights sum to 1), in a fixed order; with hard planes and a one-hot posterior
+/// that is Eq. 10's one subregion. Returns sum_k exp(l_k - l_max) over the Gaussians that take
+/// part. Real-time safe when visit is.
+template <typename View, typename Visit>
+inline typename View::Scalar for_each_share(const View& model, const typename View::Scalar* x,
+                                            const typename View::Scalar* log_n, int nearest,
+                                            Visit&& visit) noexcept {
   using Scalar = typename View::Scalar;
   const int num_k = model.num_gaussians;
   const Scalar log_max = log_n[nearest];
@@ -346,7 +348,6 @@ inline typename View::Scalar blended_velocity(const View& model, const typename 
     past[k] = weight[k] > Scalar(0) ? past_plane(model, k, x) : Scalar(0);
     sum += weight[k];
   }
-  for (int i = 0; i < dim_of(model); ++i) out[i] = 0;
   for (int k = 0; k < num_k; ++k) {
     if (!(weight[k] > Scalar(0))) continue;
     const Scalar h = weight[k] / sum;
@@ -358,16 +359,29 @@ inline typename View::Scalar blended_velocity(const View& model, const typename 
       if (weight[up] > Scalar(0))
         share += weight[up] / sum * (Scalar(1) - past[up]) *
                  (weight[k] / children_weight(model, up, weight));
-      if (share > Scalar(0)) add_region(model, Subregion{up, k}, share, x, log_n, out);
+      if (share > Scalar(0)) visit(Subregion{up, k}, share);
     }
     // G^k's share before its plane with no child to give it to: a start, or children whose
     // weights are all negligible (every pair with them is then G^k's own dynamics).
     if (children_weight(model, k, weight) == Scalar(0)) {
       const Scalar before = h * (Scalar(1) - past[k]);
-      if (before > Scalar(0)) add_region(model, Subregion{k, -1}, before, x, log_n, out);
+      if (before > Scalar(0)) visit(Subregion{k, -1}, before);
     }
   }
   return sum;
+}
+
+/// f_D = sum over the subregions of for_each_share of weight x dynamics, into out[d]. Returns
+/// for_each_share's sum. Real-time safe.
+template <typename View>
+inline typename View::Scalar blended_velocity(const View& model, const typename View::Scalar* x,
+                                              const typename View::Scalar* log_n, int nearest,
+                                              typename View::Scalar* out) noexcept {
+  using Scalar = typename View::Scalar;
+  for (int i = 0; i < dim_of(model); ++i) out[i] = 0;
+  return for_each_share(model, x, log_n, nearest, [&](Subregion region, Scalar share) {
+    add_region(model, region, share, x, log_n, out);
+  });
 }
 
 /// Rescales f to |f| <= cap (f * cap / max(cap, |f|)): a positive continuous factor, so the
