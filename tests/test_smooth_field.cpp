@@ -224,3 +224,31 @@ TEST_CASE("a tree of two chains: each branch is driven by its own pairs, continu
   }
   CHECK(hard_worst > 0.3);
 }
+
+TEST_CASE("the plane blend is one-sided: on Phi^k and before it G^k drives only its pair before") {
+  ModelFile m = fixture();
+  const Extent e = extent_of(m);
+  m.field = smooth(8.0, 1.0, 1.2 * e.peak);
+  const auto packed = bmds::model::pack_model(m);
+  const auto view = packed.view();
+  const int d = m.dim;
+  int planes = 0;
+  for (int k = 1; k < view.num_gaussians; ++k) {
+    const Eigen::Map<const Eigen::VectorXd> mu(view.mu_x + k * d, d), v(view.normal + k * d, d);
+    const double width = 1.0 / view.plane_slope[k];  // plane_softness x the std along v^k
+    const Eigen::VectorXd tangent = Eigen::Vector2d(-v[1], v[0]) * width;
+    const auto past = [&](double along, double side) {
+      const Eigen::VectorXd x = mu + along * width * v + side * tangent;
+      return bmds::detail::past_plane(view, k, x.data());
+    };
+    for (double side : {-2.0, 0.0, 3.0}) {
+      CHECK(past(0.0, side) < 1e-12);  // on the plane (up to rounding): only the pair before
+      CHECK(past(-0.5, side) == 0.0);
+      CHECK(past(1.0, side) == Approx(0.5).margin(1e-12));
+      CHECK(past(2.0, side) == 1.0);
+      CHECK(past(0.3, side) > 0.0);
+    }
+    ++planes;
+  }
+  CHECK(planes == 7);
+}

@@ -223,3 +223,22 @@ TEST_CASE("(b) skips only D's rim, and --b-core = alpha requires it everywhere i
   p.b_core = 0.5 * p.alpha;
   CHECK_THROWS_WITH(train(make_example_demonstrations(1), p), Catch::Contains("--b-core"));
 }
+
+TEST_CASE("the bundled example trains with the smooth field, its initial model as built") {
+  // Under the smooth field with a symmetric plane blend, half of G^2's share drives Omega^1's
+  // pair on Phi^2, whose large B^1 (it cancels the whole blend at the target) points back
+  // across the plane: (c) failed at 6 plane points and the initial model was refused.
+  TrainParameters p;
+  p.smooth_field = true;
+  p.repair = false;  // the initial model as built must pass
+  const TrainingResult result = train(make_example_demonstrations(1), p);
+  const nlohmann::json& r = result.model.report;
+  INFO(r.dump(1));
+  CHECK(result.model.field.smooth);
+  CHECK(r["K"].get<int>() < r["K_initial"].get<int>());
+  CHECK(r["validation"]["a"].get<bool>());
+  CHECK(r["validation"]["b"]["failed"].get<long>() == 0);
+  CHECK(r["validation"]["c"]["failed"].get<long>() == 0);
+  CHECK(r["validation"]["c"]["checked"].get<long>() > 100);
+  CHECK(r["convergence"]["converged"] == r["convergence"]["starts"]);
+}
