@@ -64,7 +64,8 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
                "A continuous, speed-capped field (pair and plane blends, a band below D's "
                "edge) instead of the paper's (Eq. 10: hard subregions, A^1 xi outside D)");
   cmd.add_option("--plane-softness", p.plane_softness,
-                 "Smooth field: half-width of each plane's blend, in stds along its normal")
+                 "Smooth field: each plane's blend rises from the plane over 2 x this many stds "
+                 "along its normal (downstream only)")
       ->capture_default_str();
   cmd.add_option("--speed-cap", p.speed_cap,
                  "Smooth field: |f| <= this x the demos' peak speed (0: no cap)")

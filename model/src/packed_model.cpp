@@ -71,7 +71,8 @@ void pack_gaussian(const GaussianRecord& g, int k, PackedModel& p) {
   double log_det_l = 0.0;
   for (int i = 0; i < d; ++i) log_det_l += std::log(lower(i, i));
   p.log_norm[k] = -0.5 * d * std::log(2.0 * M_PI) - log_det_l;
-  // The plane blend spans +- `plane_softness` standard deviations of Sxx^k along v^k.
+  // The plane blend rises over 2 x `plane_softness` standard deviations of Sxx^k along v^k,
+  // starting at Phi^k (runtime: past_plane).
   const double std_along = std::sqrt(g.v.dot(sxx * g.v));
   p.plane_slope[static_cast<size_t>(k)] =
       p.field.plane_softness > 0.0 ? 1.0 / (p.field.plane_softness * std_along) : 0.0;

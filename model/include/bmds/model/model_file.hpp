@@ -19,7 +19,8 @@ inline constexpr int kModelFormatVersion = 2;
 struct FieldSpec {
   bool smooth = false;          ///< false: Eq. 10 as the paper (FieldForm::kPaper)
   double band_width = 0.0;      ///< w: the band below D's edge, in log p (smooth only)
-  double plane_softness = 0.0;  ///< plane blend half-width, in stds of Sxx^k along v^k; 0: hard
+  double plane_softness = 0.0;  ///< the plane blend rises over 2 x this many stds of Sxx^k
+                                ///< along v^k past Phi^k; 0: hard
   double speed_cap = 0.0;       ///< |f| <= this, in state units per second; 0: no cap
 };
 

@@ -299,17 +299,6 @@ inline typename View::Scalar past_plane(const View& model, int k,
   return smoothstep(Scalar(0.5) * slope * along);
 }
 
-/// out += weight * (the dynamics of `region`).
-template <typename View>
-inline void add_region(const View& model, Subregion region, typename View::Scalar weight,
-                       const typename View::Scalar* x, const typename View::Scalar* log_n,
-                       typename View::Scalar* out) noexcept {
-  using Scalar = typename View::Scalar;
-  Scalar f[max_dim_of(View::Dim)];
-  region_velocity(model, region, x, log_n, f);
-  for (int i = 0; i < dim_of(model); ++i) out[i] += weight * f[i];
-}
-
 /// A Gaussian whose density is this far below the nearest one takes no part in the blend: its
 /// weight would be below 1e-10 (float: 1e-7) of the total, far below what a velocity shows.
 template <typename Scalar>
@@ -371,17 +360,35 @@ inline typename View::Scalar for_each_share(const View& model, const typename Vi
   return sum;
 }
 
-/// f_D = sum over the subregions of for_each_share of weight x dynamics, into out[d]. Returns
-/// for_each_share's sum. Real-time safe.
+/// f_D = sum over the subregions of for_each_share of weight x dynamics, into out[d]: each
+/// subregion's weight is spread over its Gaussians (by the pair's weights), so that every
+/// Gaussian's A^k x + B^k is evaluated once. Returns for_each_share's sum. Real-time safe.
 template <typename View>
 inline typename View::Scalar blended_velocity(const View& model, const typename View::Scalar* x,
                                               const typename View::Scalar* log_n, int nearest,
                                               typename View::Scalar* out) noexcept {
   using Scalar = typename View::Scalar;
-  for (int i = 0; i < dim_of(model); ++i) out[i] = 0;
-  return for_each_share(model, x, log_n, nearest, [&](Subregion region, Scalar share) {
-    add_region(model, region, share, x, log_n, out);
+  const int d = dim_of(model);
+  Scalar coefficient[View::MaxK];
+  for (int k = 0; k < model.num_gaussians; ++k) coefficient[k] = 0;
+  const Scalar sum = for_each_share(model, x, log_n, nearest, [&](Subregion region, Scalar share) {
+    if (region.upper < 0) {
+      coefficient[region.lower] += share;
+      return;
+    }
+    Scalar w_lo, w_hi;
+    pair_weights(log_n[region.lower], log_n[region.upper], w_lo, w_hi);
+    coefficient[region.lower] += share * w_lo;
+    coefficient[region.upper] += share * w_hi;
   });
+  for (int i = 0; i < d; ++i) out[i] = 0;
+  Scalar f[max_dim_of(View::Dim)];
+  for (int k = 0; k < model.num_gaussians; ++k) {
+    if (!(coefficient[k] > Scalar(0))) continue;
+    affine(model, k, x, true, f);
+    for (int i = 0; i < d; ++i) out[i] += coefficient[k] * f[i];
+  }
+  return sum;
 }
 
 /// Rescales f to |f| <= cap (f * cap / max(cap, |f|)): a positive continuous factor, so the

@@ -50,7 +50,7 @@ struct TrainParameters {
   // The field. Default: the paper's Eq. 10. `smooth_field` (EXTENSION, docs/interpretation.md):
   // Eq. 10's pieces blended continuously, a band instead of a wall at D's edge, the speed capped.
   bool smooth_field = false;
-  double plane_softness = 1.0;  ///< plane blends span +- this many stds of Sxx^k along v^k
+  double plane_softness = 1.0;  ///< plane blends rise over 2 x this many stds past Phi^k
   double speed_cap = 1.2;       ///< |f| <= this x the demos' peak speed; 0: no cap
   double band_width = 2.0;      ///< w while merging (in D the field does not depend on it)
   /// Candidates for the final w, chosen by LODO error subject to the certificate (empty: keep
