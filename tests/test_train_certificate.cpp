@@ -4,6 +4,8 @@
 // holds; a model whose dynamics are reversed in one Gaussian fails it.
 #include <catch2/catch.hpp>
 
+#include "bmds/model/condition_b.hpp"
+#include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/check_set.hpp"
 #include "bmds/trainer/example_demonstrations.hpp"
 #include "bmds/trainer/initial_model.hpp"
@@ -77,4 +79,55 @@ TEST_CASE("a model with one Gaussian's dynamics reversed fails the certificate")
       certify(validate(initial.model, initial.model, pre, aligned, p, warnings, a1_eig), converged);
   CHECK(same.holds);
   CHECK(same.b_new == 0);
+}
+
+TEST_CASE("smooth field (b): the blend's reading or every contributing subregion's own") {
+  // The bundled example's initial model under the smooth field: its G^1 carries a large B^1
+  // (it cancels the whole blend at the target), so Omega^1's pair fails its own (b) near the
+  // target where the blend passes Omega^1's. Either reading holding is what (b) asks.
+  TrainParameters p;
+  p.smooth_field = true;
+  p.b_core = 1.0;  // the d <= 2 default that train() resolves
+  const Demonstrations demos = make_example_demonstrations(1);
+  const PreprocessedDemos pre = preprocess(demos, p);
+  const AlignedDemos aligned = align(pre, p.num_samples);
+  MixtureBuilder builder(pre, aligned, p);
+  const InitialModel initial = build_initial_model(builder, p, {});
+  const bmds::model::PackedView view = initial.model.view();
+  StabilityChecker checker(make_check_set(initial.model, pre, aligned, p, 11, 0, false), p,
+                           pre.diag, pre.v_max);
+  const Eigen::MatrixXd& points = checker.check_set().points;
+  long in_domain = 0, blend_fails = 0, pair_fails = 0, both_fail = 0, field_fails = 0;
+  std::vector<double> log_n(static_cast<size_t>(view.num_gaussians));
+  const auto fails = [](const auto& b) { return !(b.value > 1e-9 * b.scale); };
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::VectorXd x = points.col(i);
+    for (int k = 0; k < view.num_gaussians; ++k)
+      log_n[static_cast<size_t>(k)] = bmds::log_density(view, k, x.data());
+    const auto e = bmds::evaluate_with_log_densities(view, x.data(), log_n.data());
+    if (!e.in_domain || x.norm() < 1e-9 * pre.diag) continue;
+    ++in_domain;
+    const bool blend =
+        fails(bmds::model::condition_b(view, bmds::subregion_of(e), x.data(), e.velocity.data()));
+    bool pair = false;
+    const int nearest = bmds::nearest_gaussian(log_n.data(), view.num_gaussians);
+    bmds::detail::for_each_share(
+        view, x.data(), log_n.data(), nearest, [&](bmds::Subregion r, double) {
+          double f[bmds::kMaxDim];
+          bmds::region_velocity(view, r, x.data(), log_n.data(), f);
+          pair = pair || fails(bmds::model::condition_b(view, r, x.data(), f));
+        });
+    const bool field = fails(bmds::model::field_condition_b(view, x.data(), log_n.data(), e, 1e-9));
+    blend_fails += blend;
+    pair_fails += pair;
+    both_fail += blend && pair;
+    field_fails += field;
+    CHECK(field == (blend && pair));
+  }
+  INFO(in_domain << " points of D: the blend's reading fails at " << blend_fails
+                 << ", a subregion's own at " << pair_fails << ", both at " << both_fail);
+  CHECK(in_domain > 1000);
+  CHECK(pair_fails > 0);  // the control: the per-subregion reading alone would fail here
+  CHECK(field_fails == both_fail);
+  CHECK(field_fails == 0);
 }
