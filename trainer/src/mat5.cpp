@@ -242,6 +242,7 @@ class Parser {
                       std::to_string(fields) + " fields, its data has room for at most " +
                       std::to_string(room) + " arrays");
     }
+    if (fields == 0) return;  // no data to read, however many structs it declares
     out.children.reserve(static_cast<std::size_t>(count * fields));
     for (std::uint64_t i = 0; i < count; ++i) {
       for (std::size_t f = 0; f < fields; ++f) {
