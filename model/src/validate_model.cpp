@@ -50,13 +50,13 @@ struct Sampler {
   int failures_b = 0, failures_c = 0;
   std::string first_failure;
 
-  bool on_boundary(const double* x, const Evaluation<double, Eigen::Dynamic>& e) const {
+  // log_n: log N_k(x) for every k (log_densities).
+  bool on_boundary(const double* x, const double* log_n,
+                   const Evaluation<double, Eigen::Dynamic>& e) const {
     const int num_k = view.num_gaussians;
-    double log_n[kPackedMaxK];
     double best = -HUGE_VAL, second = -HUGE_VAL;
     int nearest = 0;
     for (int k = 0; k < num_k; ++k) {
-      log_n[k] = log_density(view, k, x);
       if (log_n[k] > best) {
         second = best;
         best = log_n[k];
@@ -81,6 +81,10 @@ struct Sampler {
     return false;
   }
 
+  void log_densities(const double* x, double* log_n) const {
+    for (int k = 0; k < view.num_gaussians; ++k) log_n[k] = log_density(view, k, x);
+  }
+
   void fail(char condition, const double* x, int region, double value) {
     (condition == 'b' ? failures_b : failures_c) += 1;
     if (!first_failure.empty()) return;
@@ -97,7 +101,9 @@ struct Sampler {
     const int d = view.dim;
     const auto e = evaluate_centred(view, x);
     if (e.status != Status::kOk || !e.in_domain) return;
-    if (on_boundary(x, e)) {
+    double log_n[kPackedMaxK];
+    log_densities(x, log_n);
+    if (on_boundary(x, log_n, e)) {
       ++report.boundary_band_skipped;
       return;
     }
@@ -105,8 +111,6 @@ struct Sampler {
     for (int i = 0; i < d; ++i) x_squared += x[i] * x[i];
     if (x_squared == 0.0) return;  // (a), checked exactly elsewhere
     ++report.condition_b_points;
-    double log_n[kPackedMaxK];
-    for (int k = 0; k < view.num_gaussians; ++k) log_n[k] = log_density(view, k, x);
     const double value = field_condition_b(view, x, log_n, e, 0.0).value;
     if (!(value > 0)) fail('b', x, e.region, value);
   }
@@ -120,7 +124,7 @@ struct Sampler {
     if (e.status != Status::kOk || !e.in_domain || e.region != k + 1) return;
     ++report.condition_c_points;
     double log_n[kPackedMaxK], f[kMaxDim];
-    for (int j = 0; j < view.num_gaussians; ++j) log_n[j] = log_density(view, j, x);
+    log_densities(x, log_n);
     region_velocity(view, subregion_of(e), x, log_n, f);
     double value = 0;
     for (int i = 0; i < d; ++i) value += view.normal[k * d + i] * f[i];
