@@ -1,8 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-# Catch2 v2 needs its main compiled once.
+# Catch2 v2 needs its main compiled once. Unoptimised: the runner is not what the tests measure,
+# and -O3 takes twice as long to compile it (27 s against 14 s).
 add_library(bmds_catch_main OBJECT catch_main.cpp)
+set_source_files_properties(catch_main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(bmds_catch_main PUBLIC Catch2::Catch2)
 
 # Tests that need the LASA dataset find it here (or in $BMDS_LASA_DIR; the rule is
@@ -246,6 +248,8 @@ bmds_add_test(test_can_protocol SOURCES firmware_sim/test_can_protocol.cpp LIBS 
 bmds_add_test(test_can_bus_load SOURCES firmware_sim/test_can_bus_load.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_candump SOURCES firmware_sim/test_can_candump.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_closed_loop SOURCES firmware_sim/test_can_closed_loop.cpp LIBS bmds::firmware_sim)
+bmds_add_test(test_can_commanded_acceleration SOURCES firmware_sim/test_can_commanded_acceleration.cpp
+  LIBS bmds::firmware_sim)
 bmds_add_test(test_can_kinematics SOURCES firmware_sim/test_can_kinematics.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_faults SOURCES firmware_sim/test_can_faults.cpp LIBS bmds::firmware_sim)
 bmds_add_test(test_can_no_alloc SOURCES firmware_sim/test_can_no_alloc.cpp

@@ -5,11 +5,13 @@
 // from the box, limit checks, faults, cycle statistics and bus load.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bmds/firmware_sim/commanded_acceleration.hpp"
 #include "bmds/firmware_sim/katana_setup.hpp"
 #include "bmds/firmware_sim/katana_task.hpp"
 #include "bmds/firmware_sim/linear_attractor.hpp"
@@ -32,6 +34,9 @@ using namespace bmds::fw;
 using Joints = std::array<double, katana::kJoints>;
 // --push drags the joint over 50 ms (a shove, peak speed pi/2 x displacement / 50 ms).
 constexpr std::uint64_t kPushDurationUs = 50000;
+// The commanded acceleration while the controller catches up with a push is the push's, not the
+// field's: left out of the continuity figure from the push's start until this long after it.
+constexpr std::uint64_t kPushRecoveryUs = 250000;
 
 namespace {
 
@@ -92,14 +97,43 @@ void check_options(const Options& o) {
   }
 }
 
+/// What every run of the scenario shares: its starts and the demos' figures.
+struct Scenario {
+  std::vector<Joints> starts;  ///< every demo start, then the random starts
+  int demo_count = 0;
+  katana::Task task;
+  double demo_acceleration = 0;  ///< the demos' largest joint acceleration [rad/s^2]
+};
+
 /// Bad input that is no usage error (a file): exit code 2 as well.
 [[noreturn]] void bad_input(const std::string& message) {
   throw std::runtime_error(message);
 }
 
+/// The demos' largest joint acceleration [rad/s^2]: differences of the velocities (or, without
+/// them, of the positions) over the time stamps.
+double largest_demo_acceleration(const bmds::trainer::Demonstrations& demos) {
+  double largest = 0;
+  for (const bmds::trainer::Demonstration& demo : demos) {
+    Eigen::MatrixXd vel = demo.vel;
+    if (vel.size() == 0) {
+      vel = Eigen::MatrixXd::Zero(demo.pos.rows(), demo.pos.cols());
+      for (Eigen::Index s = 1; s < demo.pos.cols(); ++s)
+        vel.col(s) = (demo.pos.col(s) - demo.pos.col(s - 1)) / (demo.time(s) - demo.time(s - 1));
+    }
+    for (Eigen::Index s = 1; s < vel.cols(); ++s) {
+      const double dt = demo.time(s) - demo.time(s - 1);
+      largest = std::fmax(largest, (vel.col(s) - vel.col(s - 1)).cwiseAbs().maxCoeff() / dt);
+    }
+  }
+  return largest;
+}
+
 /// First sample of every demo and the last one's end, read as `bmds train` reads the file
-/// (trainer::load_demonstrations: every row checked, errors naming the line and field).
-void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Joints& end) {
+/// (trainer::load_demonstrations: every row checked, errors naming the line and field), and the
+/// demos' largest joint acceleration.
+void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Joints& end,
+                      double& largest_acceleration) {
   const bmds::trainer::Demonstrations demos =
       bmds::trainer::load_demonstrations({path}, bmds::trainer::LoadOptions{});
   if (demos.front().pos.rows() != katana::kJoints) {
@@ -114,11 +148,13 @@ void read_demo_starts(const std::string& path, std::vector<Joints>& starts, Join
   const Eigen::MatrixXd& last = demos.back().pos;
   for (int j = 0; j < katana::kJoints; ++j)
     end[static_cast<std::size_t>(j)] = last(j, last.cols() - 1);
+  largest_acceleration = largest_demo_acceleration(demos);
 }
 
 struct RunResult {
   bool converged = false;
   double final_error_m = 0, min_clearance_m = 1e9, settle_s = -1;
+  double acceleration = 0, acceleration_overall = 0;  ///< largest commanded [rad/s^2]
   std::uint64_t violations = 0, late = 0, resyncs = 0, cycles = 0;
   double bus_load = 0;
   std::string fault;
@@ -142,6 +178,11 @@ RunResult run_one(const View& model, const Joints& start, const katana::Task& ta
                                          kPushDurationUs});
   }
   const double tolerance_m = o.tolerance_m;
+  const std::uint64_t push_from_us =
+      o.push.empty() ? 0 : static_cast<std::uint64_t>(o.push[1] * 1e6);
+  const std::uint64_t push_until_us =
+      o.push.empty() ? 0 : push_from_us + kPushDurationUs + kPushRecoveryUs;
+  CommandedAcceleration<katana::kJoints> acceleration;
   RunResult r;
   char buf[160];
   if (plot != nullptr) {
@@ -149,6 +190,9 @@ RunResult run_one(const View& model, const Joints& start, const katana::Task& ta
     plot->starts.push_back(katana::forward(start.data()).tool);
   }
   rig.run_until(static_cast<std::uint64_t>(duration_s * 1e6), [&](std::uint64_t t) {
+    // Only while following the field: a fault's controlled stop is no field.
+    if (rig.controller().state() == ControllerState::kRunning)
+      acceleration.observe(rig.controller(), t, t >= push_from_us && t < push_until_us);
     if (t % 10000 != 0) return;  // sample the arm every 10 ms
     double q[katana::kJoints];
     rig.angles(q);
@@ -187,6 +231,8 @@ RunResult run_one(const View& model, const Joints& start, const katana::Task& ta
   rig.angles(q);
   r.final_error_m = (katana::forward(q).tool - task.target_m).norm();
   r.converged = r.final_error_m <= tolerance_m;
+  r.acceleration = acceleration.largest();
+  r.acceleration_overall = acceleration.largest_overall();
   r.violations = rig.monitor().violations();
   r.late = rig.controller().stats().late_feedback;
   r.resyncs = rig.controller().stats().resyncs;
@@ -201,22 +247,36 @@ RunResult run_one(const View& model, const Joints& start, const katana::Task& ta
   return r;
 }
 
+/// The largest commanded joint acceleration against the demos' largest: what the arm feels of
+/// the field's jumps (at 1 kHz a velocity jump of dv commands dv / 1 ms).
+void print_acceleration(double largest, double overall, double demos, bool push) {
+  if (!(demos > 0)) demos = std::numeric_limits<double>::quiet_NaN();  // demos at rest: no ratio
+  std::printf(
+      "summary: largest commanded joint acceleration %.2f rad/s^2 = %.1f x the demos' largest "
+      "(%.3f rad/s^2)",
+      largest, largest / demos, demos);
+  if (push) std::printf(", outside the push and the %llu ms after it", kPushRecoveryUs / 1000ull);
+  std::printf("\n");
+  if (push)
+    std::printf("summary: with the push: %.2f rad/s^2 = %.1f x\n", overall, overall / demos);
+}
+
 template <typename View>
-int run_all(const View& model, const std::vector<Joints>& starts, int demo_count,
-            const katana::Task& task, const Options& o) {
+int run_all(const View& model, const Scenario& scenario, const Options& o) {
+  const std::vector<Joints>& starts = scenario.starts;
   const double clearance_required = o.clearance_m;
   std::string trace_text, paths = "run,t,x,y,z,clearance\n";
   katana::PlotData plot;
   katana::PlotData* plot_ptr = o.plots.empty() ? nullptr : &plot;
   int failures = 0;
-  double worst_clearance = 1e9, worst_error = 0, load = 0;
+  double worst_clearance = 1e9, worst_error = 0, load = 0, acceleration = 0, overall = 0;
   std::uint64_t late = 0, cycles = 0;
   std::printf("%-4s %-7s %9s %10s %8s %9s %6s  %s\n", "run", "start", "error.m", "clear.m",
               "settle.s", "viol", "late", "fault");
   for (std::size_t i = 0; i < starts.size(); ++i) {
     const bool first = i == 0;
     const RunResult r =
-        run_one(model, starts[i], task, o, first && !o.trace.empty(), &trace_text,
+        run_one(model, starts[i], scenario.task, o, first && !o.trace.empty(), &trace_text,
                 o.paths.empty() ? nullptr : &paths, plot_ptr, static_cast<int>(i + 1));
     const bool ok = r.converged && r.min_clearance_m >= clearance_required && r.violations == 0 &&
                     r.fault.empty();
@@ -224,10 +284,12 @@ int run_all(const View& model, const std::vector<Joints>& starts, int demo_count
     worst_clearance = std::fmin(worst_clearance, r.min_clearance_m);
     worst_error = std::fmax(worst_error, r.final_error_m);
     load = std::fmax(load, r.bus_load);
+    acceleration = std::fmax(acceleration, r.acceleration);
+    overall = std::fmax(overall, r.acceleration_overall);
     late += r.late;
     cycles += r.cycles;
     std::printf("%-4zu %-7s %9.4f %10.4f %8.2f %9llu %6llu  %s%s\n", i + 1,
-                static_cast<int>(i) < demo_count ? "demo" : "random", r.final_error_m,
+                static_cast<int>(i) < scenario.demo_count ? "demo" : "random", r.final_error_m,
                 r.min_clearance_m, r.settle_s, static_cast<unsigned long long>(r.violations),
                 static_cast<unsigned long long>(r.late), r.fault.empty() ? "-" : r.fault.c_str(),
                 ok ? "" : "   <- FAIL");
@@ -241,10 +303,11 @@ int run_all(const View& model, const std::vector<Joints>& starts, int demo_count
   std::printf(
       "summary: %llu control cycles at 1 kHz, %llu late feedback samples, bus load %.1f %%\n",
       static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(late), 100.0 * load);
+  print_acceleration(acceleration, overall, scenario.demo_acceleration, !o.push.empty());
   if (!o.trace.empty()) std::printf("trace (run 1, candump log): %s\n", o.trace.c_str());
   if (!o.paths.empty()) std::printf("tool paths (CSV): %s\n", o.paths.c_str());
   if (plot_ptr != nullptr) {
-    const std::vector<std::string> figures = katana::write_plots(o.plots, plot, task);
+    const std::vector<std::string> figures = katana::write_plots(o.plots, plot, scenario.task);
     std::printf("plots (gnuplot): %s %s\n", figures[0].c_str(), figures[1].c_str());
   }
   return failures == 0 ? 0 : 1;
@@ -270,41 +333,39 @@ std::vector<Joints> all_starts(const std::vector<Joints>& demo_starts, const Opt
 /// Runs a model file's packed arrays through a fixed-dimension view of capacity MaxK (the
 /// evaluator's per-call log-density scratch on the stack; a generated header sizes it exactly).
 template <int MaxK>
-int run_packed(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
-               int demo_count, const katana::Task& task, const Options& o) {
+int run_packed(const bmds::model::PackedModel& packed, const Scenario& scenario, const Options& o) {
   using View = bmds::ModelView<double, katana::kJoints, MaxK>;
   const View view = bmds::view_as<View>(packed.view());
-  return run_all(view, starts, demo_count, task, o);
+  return run_all(view, scenario, o);
 }
 
 /// The smallest of a few capacities that holds the model's K: 16 Gaussians take 128 B of stack
 /// per call in the 1 kHz loop, where the trainer's capacity of 2,048 would take 16 KB.
-int run_sized(const bmds::model::PackedModel& packed, const std::vector<Joints>& starts,
-              int demo_count, const katana::Task& task, const Options& o) {
+int run_sized(const bmds::model::PackedModel& packed, const Scenario& scenario, const Options& o) {
   const int k = packed.num_gaussians;
-  if (k <= 16) return run_packed<16>(packed, starts, demo_count, task, o);
-  if (k <= 64) return run_packed<64>(packed, starts, demo_count, task, o);
-  if (k <= 256) return run_packed<256>(packed, starts, demo_count, task, o);
-  return run_packed<bmds::model::kPackedMaxK>(packed, starts, demo_count, task, o);
+  if (k <= 16) return run_packed<16>(packed, scenario, o);
+  if (k <= 64) return run_packed<64>(packed, scenario, o);
+  if (k <= 256) return run_packed<256>(packed, scenario, o);
+  return run_packed<bmds::model::kPackedMaxK>(packed, scenario, o);
 }
 
 /// Runs the scenario with the model --model names (none: a linear attractor to the demos' end).
 int run_scenario(const Options& o) {
   std::vector<Joints> demo_starts;
   Joints end{};
-  read_demo_starts(o.demos, demo_starts, end);
-  const int demo_count = static_cast<int>(demo_starts.size());
-  const std::vector<Joints> starts = all_starts(demo_starts, o);
-  const katana::Task task;
-  std::printf("katana scenario: %d demo starts + %d random starts, %.1f s each\n", demo_count,
-              o.random_starts, o.duration_s);
+  Scenario scenario;
+  read_demo_starts(o.demos, demo_starts, end, scenario.demo_acceleration);
+  scenario.demo_count = static_cast<int>(demo_starts.size());
+  scenario.starts = all_starts(demo_starts, o);
+  std::printf("katana scenario: %d demo starts + %d random starts, %.1f s each\n",
+              scenario.demo_count, o.random_starts, o.duration_s);
   if (o.model == "generated") {
 #if defined(BMDS_KATANA_MODEL_HEADER)
     namespace generated = BMDS_KATANA_MODEL_NAMESPACE;
     static_assert(generated::kDim == katana::kJoints, "the Katana scenario needs a 6-D model");
     std::printf("generated model %s: %d Gaussians\n", generated::kModelSha256,
                 generated::kNumGaussians);
-    return run_all(generated::kModel, starts, demo_count, task, o);
+    return run_all(generated::kModel, scenario, o);
 #else
     bad_input(
         "--model generated: this build has no generated header (configure with "
@@ -318,11 +379,11 @@ int run_scenario(const Options& o) {
                 ", the Katana scenario needs 6 (joint space)");
     const bmds::model::PackedModel packed = bmds::model::pack_model(model);
     std::printf("model %s: %d Gaussians\n", o.model.c_str(), packed.num_gaussians);
-    return run_sized(packed, starts, demo_count, task, o);
+    return run_sized(packed, scenario, o);
   }
   const LinearAttractorModel<katana::kJoints> attractor(end.data(), 1.5);
   std::printf("no --model: linear joint-space attractor (ignores the obstacle)\n");
-  return run_all(attractor, starts, demo_count, task, o);
+  return run_all(attractor, scenario, o);
 }
 
 }  // namespace

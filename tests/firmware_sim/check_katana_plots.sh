@@ -2,7 +2,8 @@
 # ctest katana_sim_plots: bmds_katana_sim --plots writes its gnuplot figures (non-empty PNGs)
 # and their data next to the trace. Short runs of the linear baseline (no training needed);
 # the baseline cuts through the box, so the simulator's exit status 1 (a run failed its
-# checks) is expected and only 2 (bad input, or gnuplot failed) counts as an error here.
+# checks) is expected and only 2 (bad input, or gnuplot failed) counts as an error here. The
+# summary states the largest commanded joint acceleration against the demos' largest.
 set -uo pipefail
 demos_bin=$1 sim_bin=$2 out=$3
 rm -rf "$out" && mkdir -p "$out" || exit 1
@@ -14,6 +15,8 @@ cat "$out/sim.out"
 if [ "$status" -gt 1 ]; then echo "FAIL: bmds_katana_sim exited with $status"; exit 1; fi
 grep -q "^plots (gnuplot): $out/katana_joints.png $out/katana_tool_path.png" "$out/sim.out" ||
   { echo "FAIL: no 'plots (gnuplot):' line naming the figures"; exit 1; }
+grep -Eq "^summary: largest commanded joint acceleration [0-9.]+ rad/s\^2 = [0-9.]+ x the demos' largest \([0-9.]+ rad/s\^2\)$" "$out/sim.out" ||
+  { echo "FAIL: no commanded-acceleration summary"; exit 1; }
 for f in katana_joints.png katana_tool_path.png; do
   [ -s "$out/$f" ] || { echo "FAIL: $out/$f missing or empty"; exit 1; }
   # PNG signature: \x89 P N G

@@ -221,6 +221,8 @@ class JointController {
   double reference_rad(int j) const { return static_cast<double>(xi_[j]); }
   /// The reference in the model's scalar type: the state the runtime stepped.
   const State& reference() const { return xi_; }
+  /// The velocity of joint j in the last COMMAND sent [rad/s] (after the velocity limit).
+  double commanded_velocity_rad_s(int j) const { return commanded_velocity_[j]; }
   /// The last measured position of joint j [rad].
   double measured_rad(int j) const { return node_[j].position_rad; }
   std::uint64_t next_sync_us() const { return next_sync_us_; }
@@ -396,6 +398,7 @@ class JointController {
       v = v > vmax ? vmax : (v < -vmax ? -vmax : v);
       cmd.position_urad[j] = to_position_urad(p);
       cmd.velocity_mrad_s[j] = to_velocity_mrad_s(v);
+      commanded_velocity_[j] = v;
     }
     CanFrame frame;
     encode(cmd, frame);
@@ -561,6 +564,7 @@ class JointController {
   State xi_ = State::Zero(N);  ///< the reference, in the model's scalar type
   double last_velocity_[N] = {};
   double stop_velocity_[N] = {};
+  double commanded_velocity_[N] = {};
   CanFrame control_frame_{};
   int control_repeats_ = 0;
   std::uint64_t start_us_ = 0, next_sync_us_ = 0, sync_us_ = 0, enabled_us_ = 0;
