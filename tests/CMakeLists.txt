@@ -313,6 +313,26 @@ add_test(NAME katana_sim_reads_demos_as_bmds_train COMMAND ${CMAKE_COMMAND}
 set_tests_properties(katana_sim_reads_demos_as_bmds_train PROPERTIES
   PASS_REGULAR_EXPRESSION "katana_demos_bad_field\\.csv:3: field 'x6': not a number"
   FAIL_REGULAR_EXPRESSION "exit code [0-9]+, expected")
+# Every firmware_sim program (cli::parse): 0 after --help, 2 for an unknown option and for a value
+# that its own check refuses after parsing; the range cases are each program's check_options.
+foreach(_tool bmds_servo_sim bmds_can_controller bmds_trace_check bmds_can_busload bmds_katana_demos
+    bmds_katana_sim)
+  add_test(NAME ${_tool}_help_exits_0 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
+    "-DARGS=--help" -DEXPECTED_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+  add_test(NAME ${_tool}_usage_error_exits_2 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
+    "-DARGS=--no-such-option" -DEXPECTED_CODE=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+endforeach()
+foreach(_tool bmds_servo_sim bmds_can_controller)
+  add_test(NAME ${_tool}_refused_value_exits_2 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
+    "-DARGS=--iface|vcan0|--duration-s|-1" -DEXPECTED_CODE=2
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+endforeach()
+add_test(NAME bmds_katana_sim_refused_value_exits_2 COMMAND ${CMAKE_COMMAND}
+  -DPROGRAM=$<TARGET_FILE:bmds_katana_sim>
+  "-DARGS=--demos|${CMAKE_CURRENT_SOURCE_DIR}/data/katana_demos_bad_field.csv|--duration-s|500"
+  -DEXPECTED_CODE=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
+set_tests_properties(bmds_katana_sim_refused_value_exits_2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "--duration-s: must be within" FAIL_REGULAR_EXPRESSION "exit code [0-9]+, expected")
 add_test(NAME katana_sim_plots COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/firmware_sim/check_katana_plots.sh
   $<TARGET_FILE:bmds_katana_demos> $<TARGET_FILE:bmds_katana_sim> ${CMAKE_CURRENT_BINARY_DIR}/katana_plots)
 # `bmds benchmark` end to end on two LASA shapes (symlinked, never copied): tables, numbers,

@@ -5,6 +5,7 @@
 // overruns. A benchmark, not a test: it prints numbers, it asserts nothing.
 #include <cstdio>
 #include <ctime>
+#include <optional>
 #include <vector>
 
 #include "../tools/tool_cli.hpp"
@@ -37,13 +38,11 @@ int main(int argc, char** argv) {
   app.add_option("--period-us", period, "Loop period")
       ->check(CLI::Range(100.0, 100000.0))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
+  const auto check = [&] {
     if (!(duration_s > 0 && duration_s <= 3600))
       cli::refuse("--duration-s", "must be within (0, 3600]");
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  };
+  if (const std::optional<int> exit = cli::parse(app, argc, argv, check)) return *exit;
   const auto period_us = static_cast<std::uint32_t>(period);
 
   // A cell whose target keeps moving (the DS never rests), so every cycle does real work.

@@ -1,6 +1,7 @@
 // bmds_can_busload: prints the worst-case bus load of the protocol (with bit stuffing) for a
 // number of joints and a cycle rate, next to the classical-CAN alternative.
 #include <cstdio>
+#include <optional>
 
 #include "bmds/firmware_sim/bus_load.hpp"
 #include "tool_cli.hpp"
@@ -28,11 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--heartbeat-hz", heartbeat, "Heartbeat rate of every node")
       ->check(cli::finite())
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv)) return *exit;
   const Bitrates rates{nominal_bps, data_bps};
   const LoadReport fd = compute_load(protocol_schedule(joints, rate, heartbeat), rates);
   std::printf("== bmds protocol, CAN FD, %d joints at %.0f Hz ==\n%s", joints, rate,

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bmds/firmware_sim/bus_paced.hpp"
@@ -164,12 +165,8 @@ int main(int argc, char** argv) {
       "otherwise, 2 for bad arguments."};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-    check_options(o);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv, [&] { check_options(o); }))
+    return *exit;
   const std::vector<double>& target = o.target;
   const double period = o.period_us;
   const ControllerFault expected = kFaultNames.at(o.expect_fault);

@@ -2,6 +2,7 @@
 // project's CSV format, for `bmds train`.
 #include <cstdio>
 #include <exception>
+#include <optional>
 
 #include "bmds/firmware_sim/katana_task.hpp"
 #include "bmds/model/atomic_write.hpp"
@@ -27,11 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--dt", dt, "Sample period [s]")
       ->check(CLI::Range(0.001, 0.1) & cli::finite())
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv)) return *exit;
   try {
     const katana::Task task;
     const auto demos = katana::generate_demos(task, count, seed, dt);

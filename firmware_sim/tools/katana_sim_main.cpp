@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -395,12 +396,8 @@ int main(int argc, char** argv) {
       "outside the limits and raised no fault; 1 otherwise; 2 for bad input."};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-    check_options(o);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv, [&] { check_options(o); }))
+    return *exit;
   try {
     return run_scenario(o);
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bmds/firmware_sim/bus_paced.hpp"
@@ -164,12 +165,8 @@ int main(int argc, char** argv) {
       "2 for bad arguments."};
   Options o;
   add_options(app, o);
-  try {
-    app.parse(argc, argv);
-    check_options(o);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv, [&] { check_options(o); }))
+    return *exit;
   const std::string& iface = o.iface;
   const bool paced = o.clock == "paced";
   const std::uint64_t t0 = monotonic_us();

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace bmds::fw::cli {
@@ -12,6 +13,23 @@ namespace bmds::fw::cli {
 /// message (or the help text).
 inline int exit_code(const CLI::App& app, const CLI::ParseError& error) {
   return app.exit(error) == 0 ? 0 : 2;
+}
+
+/// Parses the command line, then runs `check` (which may refuse()); empty to go on, else the
+/// code main() returns: 0 after --help, 2 for a usage error.
+template <typename Check>
+std::optional<int> parse(CLI::App& app, int argc, char** argv, Check&& check) {
+  try {
+    app.parse(argc, argv);
+    check();
+  } catch (const CLI::ParseError& e) {
+    return exit_code(app, e);
+  }
+  return std::nullopt;
+}
+
+inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
+  return parse(app, argc, argv, [] {});
 }
 
 /// Refuses a value (or an item of a list) that is not a finite number.

@@ -6,6 +6,7 @@
 // bad arguments or an unreadable file.
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "bmds/firmware_sim/candump_log.hpp"
@@ -31,11 +32,7 @@ int main(int argc, char** argv) {
                  "every other check still applies")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli::exit_code(app, e);
-  }
+  if (const std::optional<int> exit = cli::parse(app, argc, argv)) return *exit;
   std::ifstream in(path);
   if (!in) {
     std::fprintf(stderr, "bmds_trace_check: %s: cannot open\n", path.c_str());
