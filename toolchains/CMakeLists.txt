@@ -71,8 +71,9 @@ function(bmds_add_contraction_control test_name)
                              ${_bmds_firmware_includes})
   target_link_libraries(firmware_example_fma PRIVATE bmds::runtime bmds::warnings)
   target_compile_definitions(firmware_example_fma PRIVATE EIGEN_DONT_VECTORIZE)
-  target_compile_options(firmware_example_fma PRIVATE ${ARGN} -ffp-contract=fast -fno-exceptions
-                                                      -fno-rtti)
+  # -O2: GCC forms FMAs in a pass that -O1 (the asan preset) does not run.
+  target_compile_options(firmware_example_fma PRIVATE ${ARGN} -O2 -ffp-contract=fast
+                                                      -fno-exceptions -fno-rtti)
   bmds_add_firmware_output_test(${test_name} firmware_example_fma)
   set_tests_properties(${test_name} PROPERTIES
     PASS_REGULAR_EXPRESSION "output differs from the x86-64 reference")
