@@ -66,17 +66,21 @@ TEST_CASE("a model with one Gaussian's dynamics reversed fails the certificate")
   const Mixture reversed = assemble(gaussians, p.alpha, training);
   std::vector<std::string> warnings;
   double a1_eig = 0.0;
-  const ValidationReport v = validate(reversed, initial.model, pre, aligned, p, warnings, a1_eig);
+  Eigen::MatrixXd missed;
+  const ValidationReport v =
+      validate(reversed, initial.model, pre, aligned, p, 0, warnings, a1_eig, missed);
   ConvergenceResult converged;  // no starts: the convergence part holds
   const CertificateReport c = certify(v, converged);
   INFO("(b) at " << c.b_failed << ", the initial model at " << c.b_allowed);
   CHECK_FALSE(c.holds);
   CHECK(c.b_failed > c.b_allowed);
   CHECK(c.b_new > 0);
+  CHECK(missed.cols() == c.b_new);  // the points a validation round adds to the checks
   CHECK_THAT(c.reason, Catch::Contains("fails at"));
   // The control: the initial model itself, validated the same way, holds.
   const CertificateReport same =
-      certify(validate(initial.model, initial.model, pre, aligned, p, warnings, a1_eig), converged);
+      certify(validate(initial.model, initial.model, pre, aligned, p, 0, warnings, a1_eig, missed),
+              converged);
   CHECK(same.holds);
   CHECK(same.b_new == 0);
 }

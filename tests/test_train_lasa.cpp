@@ -3,8 +3,9 @@
 // 16 x 16 grid over the demos' box enlarged by 50% converge (integrated here, independently of
 // the trainer's own check). Multi_Models shapes are refused with their pattern groups, and each
 // group trains. GShape with demos 1-4, whose initial model fails (c), trains after the repair
-// of the initial model and is refused without it. Skipped where the dataset is absent (failed
-// under CI: tests/support/lasa.hpp).
+// of the initial model and is refused without it. CShape's first validation refutes the
+// certificate at one point, which a validation round repairs. Skipped where the dataset is
+// absent (failed under CI: tests/support/lasa.hpp).
 #include <catch2/catch.hpp>
 
 #include "bmds/trainer/load_demonstrations.hpp"
@@ -32,6 +33,7 @@ TrainingReport check_trains_and_converges(const Demonstrations& demos) {
   CHECK(r["validation"]["a"].get<bool>());
   CHECK(r["validation"]["e"].get<bool>());
   CHECK(r["validation"]["c"]["failed"].get<long>() == 0);
+  CHECK(r["certificate"]["holds"].get<bool>());  // what bmds codegen asks of it
   // (b) exceptions of the initial model are reported, never more than 1% of the points.
   CHECK(r["validation"]["b"]["failed"].get<long>() * 100 <=
         r["validation"]["b"]["checked"].get<long>());
@@ -109,4 +111,21 @@ TEST_CASE(
   CHECK(report.repair.rounds > 0);
   CHECK(report.repair.c.failed > 0);
   CHECK(report.initial_checks.c.failed == 0);
+}
+
+TEST_CASE("LASA CShape: the certificate the validation refutes is repaired by a validation round",
+          "[lasa]") {
+  Demonstrations demos;
+  if (!load_shape("CShape", demos)) return;
+  TrainParameters as_is;
+  as_is.validation_rounds = 0;  // the control: the model as the restarts left it
+  const TrainingResult refuted = train(demos, as_is);
+  CHECK_FALSE(refuted.report.certificate.holds);
+  CHECK(refuted.report.certificate.b_new > 0);
+  CHECK_THAT(refuted.report.certificate.reason, Catch::Contains("(b) fails at"));
+  const TrainingReport repaired = check_trains_and_converges(demos);
+  CHECK(repaired.validation.round == 1);
+  CHECK(repaired.certificate.holds);
+  CHECK(repaired.validation.seed != refuted.report.validation.seed);  // judged on fresh points
+  CHECK(repaired.check_set.added >= refuted.report.certificate.b_new);
 }

@@ -45,6 +45,10 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
   cmd.add_option("--validation-points", p.validation_points,
                  "Fresh points for the final validation")
       ->capture_default_str();
+  cmd.add_option("--validation-rounds", p.validation_rounds,
+                 "Times a certificate the validation refutes is repaired: its new (b) failures "
+                 "join the checks and training runs again (0: written as is)")
+      ->capture_default_str();
   options.dt_given =
       cmd.add_option("--dt", options.dt, "Sample period [s] for CSV files without a t column");
   cmd.add_option("--end-tolerance", options.load.end_tolerance_rel,

@@ -61,6 +61,7 @@ void check_parameters(const TrainParameters& p) {
   whole("plane_points", p.plane_points, 1, 100000);
   whole("edge_points", p.edge_points, 1, 100000);
   whole("--validation-points", p.validation_points, 100, 200000);
+  whole("--validation-rounds", p.validation_rounds, 0, 10);
   real("converge_radius", p.converge_radius, 0.0, 1.0, true);
   whole("convergence_grid", p.convergence_grid, 2, 256);
   whole("convergence_random", p.convergence_random, 1, 100000);

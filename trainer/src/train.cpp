@@ -139,6 +139,62 @@ void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
   report.box_max = pre.box_max + pre.target;
 }
 
+// One training from the initial model: R restarts, the best one, its band (smooth field) and
+// its validation on the round's fresh points.
+struct Round {
+  std::vector<RestartOutcome> outcomes;
+  std::size_t best = 0;  ///< index into outcomes
+  Mixture model;
+  BandReport band;
+  ValidationReport validation;
+  CertificateReport certificate;
+  double a1_max_sym_eigenvalue = 0;
+  Eigen::MatrixXd b_new_points;  ///< where the validation finds (b) newly violated
+  std::vector<std::string> warnings;
+};
+
+Round train_round(MixtureBuilder& builder, TrainingChecks& checks, const InitialModel& initial,
+                  const PreprocessedDemos& pre, const AlignedDemos& aligned,
+                  const TrainParameters& params, int round, const ProgressFn& progress) {
+  Round r;
+  Restart restarts(builder, checks, initial, pre, params, progress);
+  r.outcomes = run_restarts(restarts, params.restarts, r.warnings);
+  const RestartOutcome& best = best_restart(r.outcomes, params);
+  r.best = static_cast<std::size_t>(&best - r.outcomes.data());
+  r.model = best.model;
+  if (r.model.packed.field.smooth && !params.band_widths.empty()) {
+    r.band = select_band(r.model, builder, pre, aligned, params, checks.check, checks.starts);
+    if (progress) progress("band width " + std::to_string(r.band.width));
+  }
+  r.validation = validate(r.model, initial.model, pre, aligned, params, round, r.warnings,
+                          r.a1_max_sym_eigenvalue, r.b_new_points);
+  r.certificate = certify(r.validation, best.convergence);
+  return r;
+}
+
+// A certificate that the validation refutes is repaired, not shipped: the fresh points where the
+// final model newly violates (b) join the check and acceptance sets, and training runs again,
+// validated on other fresh points, up to validation_rounds times.
+Round train_until_certified(MixtureBuilder& builder, TrainingChecks& checks,
+                            const InitialModel& initial, const PreprocessedDemos& pre,
+                            const AlignedDemos& aligned, const TrainParameters& params,
+                            std::vector<std::string>& warnings, const ProgressFn& progress) {
+  for (int round = 0;; ++round) {
+    Round r = train_round(builder, checks, initial, pre, aligned, params, round, progress);
+    const long missed = static_cast<long>(r.b_new_points.cols());
+    if (r.certificate.holds || missed == 0 || round == params.validation_rounds) return r;
+    warnings.push_back("validation round " + std::to_string(round + 1) + ": (b) fails at " +
+                       std::to_string(missed) +
+                       " fresh points where the initial model holds; they join the check sets "
+                       "and training runs again");
+    if (progress) progress(warnings.back());
+    checks.check.add_points(r.b_new_points);
+    checks.check.check_core(initial.model, {}, false, 0, nullptr, nullptr, &checks.initial_mesh);
+    checks.acceptance.add_points(r.b_new_points);
+    checks.acceptance_budget = checks.acceptance.check_core(initial.model, {}, false).b.failed;
+  }
+}
+
 model::ModelFile model_file(const PreprocessedDemos& pre, const Mixture& final_model,
                             const TrainingReport& report) {
   model::ModelFile file;
@@ -172,23 +228,18 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   InitialModel initial = build_initial_model(builder, params, progress);
   TrainingChecks checks =
       make_checks(builder, initial, pre, aligned, params, report.repair, out.warnings, progress);
-  Restart restarts(builder, checks, initial, pre, params, progress);
-  const std::vector<RestartOutcome> outcomes =
-      run_restarts(restarts, params.restarts, out.warnings);
-  const RestartOutcome& best = best_restart(outcomes, params);
-  Mixture final_model = best.model;
-  if (final_model.packed.field.smooth && !params.band_widths.empty()) {
-    report.band =
-        select_band(final_model, builder, pre, aligned, params, checks.check, checks.starts);
-    if (progress) progress("band width " + std::to_string(report.band.width));
-  }
-  report.validation = validate(final_model, initial.model, pre, aligned, params, out.warnings,
-                               report.a1_max_sym_eigenvalue);
-  fill_report(pre, initial, checks, outcomes, best, final_model, report);
-  report.certificate = certify(report.validation, best.convergence);
+  Round round =
+      train_until_certified(builder, checks, initial, pre, aligned, params, out.warnings, progress);
+  out.warnings.insert(out.warnings.end(), round.warnings.begin(), round.warnings.end());
+  report.band = round.band;
+  report.validation = round.validation;
+  report.a1_max_sym_eigenvalue = round.a1_max_sym_eigenvalue;
+  fill_report(pre, initial, checks, round.outcomes, round.outcomes[round.best], round.model,
+              report);
+  report.certificate = round.certificate;
   report.demos = static_cast<int>(demos.size());
   report.warnings = out.warnings;
-  out.model = model_file(pre, final_model, report);
+  out.model = model_file(pre, round.model, report);
   out.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return out;

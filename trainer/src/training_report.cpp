@@ -49,7 +49,8 @@ json validation_json(const ValidationReport& v) {
               {"e", v.e},
               {"b_rim_points", v.b_rim_points},
               {"initial_b", count_json(v.initial_b)},
-              {"b_new", v.b_new}};
+              {"b_new", v.b_new},
+              {"round", v.round}};
   add_counts(v.counts, out);
   return out;
 }
@@ -123,6 +124,7 @@ json parameters_json(const TrainingReport& r) {
           {"plane_points", p.plane_points},
           {"edge_points", p.edge_points},
           {"validation_points", p.validation_points},
+          {"validation_rounds", p.validation_rounds},
           {"converge_radius", p.converge_radius},
           {"b_core", p.b_core.value_or(p.alpha)},
           {"retry_changed", p.context_keys.value_or(false)},

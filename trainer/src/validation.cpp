@@ -28,11 +28,13 @@ void warn(const StabilityResult& r, const ValidationReport& v, std::vector<std::
 
 ValidationReport validate(const Mixture& final_model, const Mixture& initial,
                           const PreprocessedDemos& demos, const AlignedDemos& aligned,
-                          const TrainParameters& params, std::vector<std::string>& warnings,
-                          double& a1_max_sym_eigenvalue) {
+                          const TrainParameters& params, int round,
+                          std::vector<std::string>& warnings, double& a1_max_sym_eigenvalue,
+                          Eigen::MatrixXd& b_new_points) {
   ValidationReport out;
   out.points = params.validation_points;
-  out.seed = params.seed + 2000003;
+  out.seed = params.seed + 2000003 + 1000003 * static_cast<std::uint64_t>(round);
+  out.round = round;
   StabilityChecker validator(
       make_check_set(initial, demos, aligned, params, out.seed, params.validation_points, true),
       params, demos.diag, demos.v_max);
@@ -49,9 +51,15 @@ ValidationReport validate(const Mixture& final_model, const Mixture& initial,
   out.counts = {r.b, r.c, r.c_other_side, r.d2, r.edge_points};
   out.initial_b =
       validator.check_core(initial, {}, false, 0, nullptr, nullptr, &initial_verdicts).b;
+  std::vector<Eigen::Index> fresh;
   for (size_t p = 0; p < final_verdicts.failed.size(); ++p) {
-    out.b_new += final_verdicts.failed[p] && !initial_verdicts.failed[p];
+    if (final_verdicts.failed[p] && !initial_verdicts.failed[p])
+      fresh.push_back(static_cast<Eigen::Index>(p));
   }
+  out.b_new = static_cast<long>(fresh.size());
+  b_new_points.resize(demos.dim, out.b_new);
+  for (size_t i = 0; i < fresh.size(); ++i)
+    b_new_points.col(static_cast<Eigen::Index>(i)) = validator.check_set().points.col(fresh[i]);
   warn(r, out, warnings);
   return out;
 }

@@ -35,6 +35,9 @@ struct TrainParameters {
   int plane_points = 300;    ///< per hyperplane
   int edge_points = 2000;    ///< on the edge of D
   int validation_points = 50000;
+  /// Times a refuted certificate is repaired: the validation's new (b) failures join the check
+  /// sets, training runs again and is validated on fresh points (0: the model is written as is).
+  int validation_rounds = 2;
   /// (b) is required where p >= b_core x min p over the training points (>= alpha; = alpha:
   /// everywhere in D). The rim alpha <= p / min p < b_core lies beyond every training point.
   /// Default: 1 in d <= 2 (the mesh), alpha in d > 2 (docs/interpretation.md says why).

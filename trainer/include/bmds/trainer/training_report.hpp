@@ -55,6 +55,7 @@ struct ValidationReport {
   CheckCounts counts;
   ConditionCount initial_b;  ///< (b) of the initial model on the same points
   long b_new = 0;            ///< points where the final model violates (b), the initial not
+  int round = 0;             ///< earlier validations whose new (b) failures joined the checks
 };
 
 /// Whether the final model's sampled certificate holds (docs/model-format.md).
@@ -79,7 +80,7 @@ struct ConvergenceReport {
 struct CheckSetReport {
   std::string kind;
   long points = 0;  ///< drawn from the initial model
-  long added = 0;   ///< added where the acceptance set found (b) violations between them
+  long added = 0;   ///< added where the acceptance set or a validation found (b) violations
   std::uint64_t seed = 0;
 };
 

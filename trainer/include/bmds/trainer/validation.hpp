@@ -15,12 +15,14 @@
 
 namespace bmds::trainer {
 
-/// (a), (b), (c), (e) and (d2) of `final_model` on a fresh set (seed + 2000003), and the
-/// initial model's (b) count there. Adds warnings for the failures.
+/// (a), (b), (c), (e) and (d2) of `final_model` on a fresh set (seed + 2000003, another one
+/// for every `round`), and the initial model's (b) count there. Adds warnings for the failures;
+/// `b_new_points` gets the points where the final model violates (b) and the initial does not.
 ValidationReport validate(const Mixture& final_model, const Mixture& initial,
                           const PreprocessedDemos& demos, const AlignedDemos& aligned,
-                          const TrainParameters& params, std::vector<std::string>& warnings,
-                          double& a1_max_sym_eigenvalue);
+                          const TrainParameters& params, int round,
+                          std::vector<std::string>& warnings, double& a1_max_sym_eigenvalue,
+                          Eigen::MatrixXd& b_new_points);
 
 /// Holds when the validation finds (a), (e), (c) everywhere, (b) at no more points than the
 /// initial model, and every start of the convergence check reaches the target.
