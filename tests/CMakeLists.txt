@@ -315,14 +315,23 @@ set_tests_properties(katana_sim_reads_demos_as_bmds_train PROPERTIES
   FAIL_REGULAR_EXPRESSION "exit code [0-9]+, expected")
 # Every firmware_sim program (cli::parse): 0 after --help, 2 for an unknown option and for a value
 # that its own check refuses after parsing; the range cases are each program's check_options.
+# Sanitizer builds leave the VM's programs out of `all` (firmware_sim/CMakeLists.txt).
 foreach(_tool bmds_servo_sim bmds_can_controller bmds_trace_check bmds_can_busload bmds_katana_demos
     bmds_katana_sim)
+  get_target_property(_excluded ${_tool} EXCLUDE_FROM_ALL)
+  if(_excluded)
+    continue()
+  endif()
   add_test(NAME ${_tool}_help_exits_0 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
     "-DARGS=--help" -DEXPECTED_CODE=0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
   add_test(NAME ${_tool}_usage_error_exits_2 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
     "-DARGS=--no-such-option" -DEXPECTED_CODE=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
 endforeach()
 foreach(_tool bmds_servo_sim bmds_can_controller)
+  get_target_property(_excluded ${_tool} EXCLUDE_FROM_ALL)
+  if(_excluded)
+    continue()
+  endif()
   add_test(NAME ${_tool}_refused_value_exits_2 COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${_tool}>
     "-DARGS=--iface|vcan0|--duration-s|-1" -DEXPECTED_CODE=2
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit_code.cmake)
