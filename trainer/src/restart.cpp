@@ -146,11 +146,13 @@ void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartO
     history.pop_back();
     ++run.merges.backtracked;
   }
-  if (missed.cols() > 0) {
-    checks_.check.add_points(missed);
-    checks_.initial_mesh = full_mesh(initial_.model);
-  }
+  if (missed.cols() > 0) checks_.add_check_points(missed, initial_.model);
   history.back().mesh = full_mesh(history.back().model);
+}
+
+void TrainingChecks::add_check_points(const Eigen::MatrixXd& points, const Mixture& initial) {
+  check.add_points(points);
+  check.check_core(initial, {}, false, 0, nullptr, nullptr, &initial_mesh);
 }
 
 // Verdicts of every check point for `model`, after the check set has grown.

@@ -188,8 +188,7 @@ Round train_until_certified(MixtureBuilder& builder, TrainingChecks& checks,
                        " fresh points where the initial model holds; they join the check sets "
                        "and training runs again");
     if (progress) progress(warnings.back());
-    checks.check.add_points(r.b_new_points);
-    checks.check.check_core(initial.model, {}, false, 0, nullptr, nullptr, &checks.initial_mesh);
+    checks.add_check_points(r.b_new_points, initial.model);
     checks.acceptance.add_points(r.b_new_points);
     checks.acceptance_budget = checks.acceptance.check_core(initial.model, {}, false).b.failed;
   }

@@ -23,6 +23,9 @@ struct TrainingChecks {
   StabilityChecker acceptance;  ///< a restart's model must pass it
   long acceptance_budget = 0;   ///< the initial model's (b) failures on `acceptance`
   std::vector<Eigen::VectorXd> starts;  ///< of the convergence check (target-centred)
+
+  /// Grows `check` by `points` and redoes the initial model's verdicts on it.
+  void add_check_points(const Eigen::MatrixXd& points, const Mixture& initial);
 };
 
 struct RestartOutcome {
