@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -83,12 +84,26 @@ std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& buil
   return errors;
 }
 
+double merging_band_width(Mixture initial, const PreprocessedDemos& demos,
+                          const TrainParameters& params,
+                          const std::vector<Eigen::VectorXd>& starts) {
+  std::vector<double> widths = params.band_widths;
+  std::sort(widths.begin(), widths.end(), std::greater<>());
+  for (const double w : widths) {
+    if (w <= params.band_width) break;
+    initial.packed.field.band_width = w;
+    const IntegrationSettings settings = integration_settings(initial, demos, params);
+    if (simulate(initial, starts, settings, true).all()) return w;
+  }
+  return params.band_width;
+}
+
 BandReport select_band(Mixture& model, const MixtureBuilder& builder,
                        const PreprocessedDemos& demos, const AlignedDemos& aligned,
                        const TrainParameters& params, const StabilityChecker& checker,
                        const std::vector<Eigen::VectorXd>& starts) {
   BandReport choice;
-  choice.width = model.packed.field.band_width;
+  choice.width = choice.merged_with = model.packed.field.band_width;
   const std::vector<double>& widths = params.band_widths;
   std::vector<double> errors(widths.size(), 0.0);
   if (aligned.num_demos >= 2) errors = lodo_errors(model, builder, demos, aligned, params, widths);

@@ -97,7 +97,7 @@ std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::Ma
 }
 
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,
-                           const IntegrationSettings& settings) {
+                           const IntegrationSettings& settings, bool stop_at_failure) {
   ConvergenceResult result;
   result.starts = static_cast<int>(starts.size());
   const model::PackedView view = model.view();
@@ -127,6 +127,7 @@ ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::Vector
     } else {
       result.failed.push_back(start);
       result.failed_ends.push_back(x);
+      if (stop_at_failure) break;
     }
   }
   return result;

@@ -17,6 +17,8 @@
 namespace bmds::trainer {
 namespace {
 
+constexpr std::uint64_t kStartsSeed = 7;  ///< offset of the final convergence check's starts
+
 // The defaults that depend on the dimension, and the checks of the parameters' ranges.
 TrainParameters resolve_parameters(const Demonstrations& demos, const TrainParameters& given) {
   TrainParameters params = given;
@@ -62,7 +64,7 @@ TrainingChecks make_checks(MixtureBuilder& builder, InitialModel& initial,
       StabilityChecker(make_check_set(initial.model, pre, aligned, params, params.seed + 1000003,
                                       params.validation_points, true),
                        params, pre.diag, pre.v_max),
-      0, convergence_starts(pre, params, params.seed + 7)};
+      0, convergence_starts(pre, params, kStartsSeed + params.seed)};
   checks.acceptance_budget = checks.acceptance.check_core(initial.model, {}, false).b.failed;
   return checks;
 }
@@ -225,6 +227,13 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
 
   MixtureBuilder builder(pre, aligned, params);
   InitialModel initial = build_initial_model(builder, params, progress);
+  if (initial.model.packed.field.smooth && !params.band_widths.empty()) {
+    const double w = merging_band_width(initial.model, pre, params,
+                                        convergence_starts(pre, params, kStartsSeed + params.seed));
+    builder.set_band_width(w);
+    initial.model.packed.field.band_width = w;
+    if (progress) progress("merging with band width " + std::to_string(w));
+  }
   TrainingChecks checks =
       make_checks(builder, initial, pre, aligned, params, report.repair, out.warnings, progress);
   Round round =

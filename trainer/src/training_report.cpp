@@ -94,7 +94,8 @@ json band_json(const BandReport& band) {
     }
     candidates.push_back(one);
   }
-  return {{"band_width", band.width}, {"candidates", candidates}};
+  return {
+      {"band_width", band.width}, {"merged_with", band.merged_with}, {"candidates", candidates}};
 }
 
 json parameters_json(const TrainingReport& r) {

@@ -25,6 +25,14 @@ std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& buil
                                 const PreprocessedDemos& demos, const AlignedDemos& aligned,
                                 const TrainParameters& params, const std::vector<double>& widths);
 
+/// The width merging runs with: the widest candidate (params.band_widths) from which every
+/// trajectory of `initial` converges, else params.band_width. Merging at a wide band keeps (g)
+/// and convergence at the widths whose LODO error is mostly the lowest; merged at a narrow band,
+/// a model often fails (g) at the wide ones afterwards.
+double merging_band_width(Mixture initial, const PreprocessedDemos& demos,
+                          const TrainParameters& params,
+                          const std::vector<Eigen::VectorXd>& starts);
+
 /// Sets model.packed.field.band_width to the candidate of lowest LODO error that passes (g) on
 /// `band_points` band points of `checker` and converges from every one of `starts`; when none
 /// passes, the width the model was merged with (already certified) stays. With one demo, the

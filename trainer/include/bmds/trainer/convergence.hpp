@@ -48,8 +48,9 @@ std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
 std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::MatrixXd& points,
                                            int count);
 
-/// Integrates from every start (target-centred). Stops a trajectory when it reaches the ball.
+/// Integrates from every start (target-centred). Stops a trajectory when it reaches the ball;
+/// with stop_at_failure, stops at the first start that does not (then starts counts them all).
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,
-                           const IntegrationSettings& settings);
+                           const IntegrationSettings& settings, bool stop_at_failure = false);
 
 }  // namespace bmds::trainer

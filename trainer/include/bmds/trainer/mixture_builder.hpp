@@ -49,6 +49,7 @@ class MixtureBuilder {
   std::vector<std::pair<SampleRange, double>> raised() const;
   /// The field the mixtures are built for (its band width: the one merging runs with).
   const model::FieldSpec& field() const { return field_; }
+  void set_band_width(double w) { field_.band_width = w; }
 
  private:
   model::GaussianRecord fit(const SampleRange& range, bool target);

@@ -113,6 +113,7 @@ struct BandCandidate {
 /// The band width chosen for the smooth field.
 struct BandReport {
   double width = 0.0;
+  double merged_with = 0.0;               ///< the width the merges were checked at
   std::vector<BandCandidate> candidates;  ///< in the order of the parameters' band_widths
 };
 
