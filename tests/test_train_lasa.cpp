@@ -129,3 +129,54 @@ TEST_CASE("LASA CShape: the certificate the validation refutes is repaired by a 
   CHECK(repaired.validation.seed != refuted.report.validation.seed);  // judged on fresh points
   CHECK(repaired.check_set.added >= refuted.report.certificate.b_new);
 }
+
+TEST_CASE("LASA BendedLine demos 1-4, smooth field: a band that holds a limit cycle is not shipped",
+          "[lasa]") {
+  // The train/test protocol of bmds benchmark (demos 1-4, every second sample). Merged at
+  // w = 16, the band of 16 and of 32 lets a limit cycle form near the demos' start, which the
+  // merges' check (the demos' sample period as Euler step) damps away.
+  Demonstrations demos;
+  if (!load_shape("BendedLine", demos)) return;
+  Demonstrations train4;
+  for (int j = 0; j < 4; ++j) {
+    const Demonstration& d = demos[static_cast<size_t>(j)];
+    Demonstration s = d;
+    const Eigen::Index n = (d.pos.cols() + 1) / 2;
+    s.pos.resize(d.pos.rows(), n);
+    s.vel.resize(d.vel.rows(), d.vel.cols() > 0 ? n : 0);
+    s.time.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      s.pos.col(i) = d.pos.col(2 * i);
+      if (s.vel.cols() > 0) s.vel.col(i) = d.vel.col(2 * i);
+      s.time[i] = d.time[2 * i];
+    }
+    train4.push_back(s);
+  }
+  TrainParameters p;
+  p.smooth_field = true;
+  const TrainingResult result = train(train4, p);
+  const nlohmann::json& band = result.model.report["band_selection"];
+  INFO(band.dump(1));
+  double refused = 0.0;
+  for (const auto& c : band["candidates"]) {
+    if (c.value("checked", false) && !c.value("certified", true) && c["g"]["failed"] == 0)
+      refused = c["band_width"].get<double>();
+  }
+  REQUIRE(refused > 0.0);  // a width that passed (g) and failed the dense convergence check
+  CHECK(result.model.report["certificate"]["holds"].get<bool>());
+
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
+  for (const Demonstration& d : train4) {
+    lo = lo.cwiseMin(d.pos.rowwise().minCoeff());
+    hi = hi.cwiseMax(d.pos.rowwise().maxCoeff());
+  }
+  const Eigen::Vector2d centre = 0.5 * (lo + hi), half = 0.75 * (hi - lo);
+  const auto starts = bmds::test::grid_starts(centre - half, centre + half, 32);
+  const double radius = 0.01 * (hi - lo).norm();
+  const auto shipped = bmds::test::rollouts(result.model, starts, radius, 0.005, 120.0);
+  CHECK(shipped.converged == shipped.starts);
+  bmds::model::ModelFile control = result.model;  // the control: the refused width
+  control.field.band_width = refused;
+  const auto cycling = bmds::test::rollouts(control, starts, radius, 0.005, 120.0);
+  CHECK(cycling.converged < cycling.starts);
+}

@@ -65,6 +65,21 @@ double velocity_error(const Mixture& m, const Eigen::MatrixXd& pos, const Eigen:
                    : 0.0;
 }
 
+// The candidates are judged on four times as many starts as the merges (twice the grid per
+// side, four times the random starts, another seed): a width whose band lets a limit cycle form
+// is caught before it ships.
+std::vector<Eigen::VectorXd> band_starts(const PreprocessedDemos& demos,
+                                         const TrainParameters& params,
+                                         const std::vector<Eigen::VectorXd>& starts) {
+  TrainParameters dense = params;
+  dense.convergence_grid = 2 * params.convergence_grid;
+  dense.convergence_random = 4 * params.convergence_random;
+  std::vector<Eigen::VectorXd> all = starts;
+  for (Eigen::VectorXd& x : convergence_starts(demos, dense, params.seed + 1009))
+    all.push_back(std::move(x));
+  return all;
+}
+
 }  // namespace
 
 std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& builder,
@@ -101,7 +116,7 @@ double merging_band_width(Mixture initial, const PreprocessedDemos& demos,
 BandReport select_band(Mixture& model, const MixtureBuilder& builder,
                        const PreprocessedDemos& demos, const AlignedDemos& aligned,
                        const TrainParameters& params, const StabilityChecker& checker,
-                       const std::vector<Eigen::VectorXd>& starts) {
+                       const std::vector<Eigen::VectorXd>& starts, ConvergenceResult& convergence) {
   BandReport choice;
   choice.width = choice.merged_with = model.packed.field.band_width;
   const std::vector<double>& widths = params.band_widths;
@@ -119,6 +134,7 @@ BandReport select_band(Mixture& model, const MixtureBuilder& builder,
     c.lodo_error = errors[i];
     choice.candidates.push_back(c);
   }
+  const std::vector<Eigen::VectorXd> dense = band_starts(demos, params, starts);
   for (size_t i : order) {
     BandCandidate& c = choice.candidates[i];
     model.packed.field.band_width = c.width;
@@ -130,10 +146,13 @@ BandReport select_band(Mixture& model, const MixtureBuilder& builder,
     c.checked = true;
     c.g = band.d2;
     if (c.g.failed == 0) {
-      const ConvergenceResult convergence = simulate(model, starts, integration);
-      c.converged = convergence.converged;
-      c.starts = convergence.starts;
-      c.certified = convergence.all();
+      IntegrationSettings fine = integration;
+      fine.dt_s *= 0.5;  // the merges' step can damp a limit cycle in the band away
+      ConvergenceResult tried = simulate(model, dense, fine, true);
+      c.converged = tried.converged;
+      c.starts = tried.starts;
+      c.certified = tried.all();
+      if (c.certified || c.width == choice.merged_with) convergence = std::move(tried);
     }
     if (c.certified) {
       choice.width = c.width;

@@ -116,7 +116,8 @@ std::vector<RestartOutcome> run_restarts(Restart& restarts, int count,
 // Everything but the validation and the warnings.
 void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
                  const TrainingChecks& checks, const std::vector<RestartOutcome>& outcomes,
-                 const RestartOutcome& best, const Mixture& final_model, TrainingReport& report) {
+                 const RestartOutcome& best, const Mixture& final_model, const ConvergenceResult& c,
+                 TrainingReport& report) {
   report.e_max = initial.e_max;
   const CheckSet& set = checks.check.check_set();
   report.check_set = {set.kind, set.points.cols() - set.added, set.added, set.seed};
@@ -132,7 +133,6 @@ void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
   report.a1_spectral_radius = spectral_radius(final_model.gaussians.front().A);
   report.initial_checks = counts_of(initial.checks);
   const IntegrationSettings settings = integration_settings(final_model, pre, report.parameters);
-  const ConvergenceResult& c = best.convergence;
   report.convergence = {c.starts,      c.converged,     c.slowest_s,
                         settings.dt_s, settings.radius, c.domain_switches};
   report.dropped_leading = pre.dropped_leading;
@@ -148,6 +148,7 @@ struct Round {
   std::size_t best = 0;  ///< index into outcomes
   Mixture model;
   BandReport band;
+  ConvergenceResult convergence;  ///< of `model` as shipped (its band width)
   ValidationReport validation;
   CertificateReport certificate;
   double a1_max_sym_eigenvalue = 0;
@@ -164,13 +165,15 @@ Round train_round(MixtureBuilder& builder, TrainingChecks& checks, const Initial
   const RestartOutcome& best = best_restart(r.outcomes, params);
   r.best = static_cast<std::size_t>(&best - r.outcomes.data());
   r.model = best.model;
+  r.convergence = best.convergence;
   if (r.model.packed.field.smooth && !params.band_widths.empty()) {
-    r.band = select_band(r.model, builder, pre, aligned, params, checks.check, checks.starts);
+    r.band = select_band(r.model, builder, pre, aligned, params, checks.check, checks.starts,
+                         r.convergence);
     if (progress) progress("band width " + std::to_string(r.band.width));
   }
   r.validation = validate(r.model, initial.model, pre, aligned, params, round, r.warnings,
                           r.a1_max_sym_eigenvalue, r.b_new_points);
-  r.certificate = certify(r.validation, best.convergence);
+  r.certificate = certify(r.validation, r.convergence);
   return r;
 }
 
@@ -243,7 +246,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   report.validation = round.validation;
   report.a1_max_sym_eigenvalue = round.a1_max_sym_eigenvalue;
   fill_report(pre, initial, checks, round.outcomes, round.outcomes[round.best], round.model,
-              report);
+              round.convergence, report);
   report.certificate = round.certificate;
   report.demos = static_cast<int>(demos.size());
   report.warnings = out.warnings;
