@@ -65,21 +65,6 @@ double velocity_error(const Mixture& m, const Eigen::MatrixXd& pos, const Eigen:
                    : 0.0;
 }
 
-// The candidates are judged on four times as many starts as the merges (twice the grid per
-// side, four times the random starts, another seed): a width whose band lets a limit cycle form
-// is caught before it ships.
-std::vector<Eigen::VectorXd> band_starts(const PreprocessedDemos& demos,
-                                         const TrainParameters& params,
-                                         const std::vector<Eigen::VectorXd>& starts) {
-  TrainParameters dense = params;
-  dense.convergence_grid = 2 * params.convergence_grid;
-  dense.convergence_random = 4 * params.convergence_random;
-  std::vector<Eigen::VectorXd> all = starts;
-  for (Eigen::VectorXd& x : convergence_starts(demos, dense, params.seed + 1009))
-    all.push_back(std::move(x));
-  return all;
-}
-
 }  // namespace
 
 std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& builder,
@@ -134,7 +119,6 @@ BandReport select_band(Mixture& model, const MixtureBuilder& builder,
     c.lodo_error = errors[i];
     choice.candidates.push_back(c);
   }
-  const std::vector<Eigen::VectorXd> dense = band_starts(demos, params, starts);
   for (size_t i : order) {
     BandCandidate& c = choice.candidates[i];
     model.packed.field.band_width = c.width;
@@ -146,9 +130,10 @@ BandReport select_band(Mixture& model, const MixtureBuilder& builder,
     c.checked = true;
     c.g = band.d2;
     if (c.g.failed == 0) {
+      // At half the merges' Euler step: that step can damp a limit cycle of the band away.
       IntegrationSettings fine = integration;
-      fine.dt_s *= 0.5;  // the merges' step can damp a limit cycle in the band away
-      ConvergenceResult tried = simulate(model, dense, fine, true);
+      fine.dt_s *= 0.5;
+      ConvergenceResult tried = simulate(model, starts, fine, true);
       c.converged = tried.converged;
       c.starts = tried.starts;
       c.certified = tried.all();

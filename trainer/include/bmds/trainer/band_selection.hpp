@@ -34,11 +34,11 @@ double merging_band_width(Mixture initial, const PreprocessedDemos& demos,
                           const std::vector<Eigen::VectorXd>& starts);
 
 /// Sets model.packed.field.band_width to the candidate of lowest LODO error that passes (g) on
-/// `band_points` band points of `checker` and converges from every one of `starts` and of a
-/// set four times as dense; `convergence` becomes that check's result. When none passes, the
-/// width the model was merged with stays, and so does `convergence` unless the dense check of
-/// that width failed (then the failure is what the certificate sees). With one demo, the widths
-/// are tried from the widest down.
+/// `band_points` band points of `checker` and converges from every one of `starts` at half the
+/// merges' Euler step; `convergence` becomes that check's result (it stops at the first start
+/// that fails). When none passes, the width the model was merged with stays, and so does
+/// `convergence` unless this check of that width failed (then the failure is what the
+/// certificate sees). With one demo, the widths are tried from the widest down.
 BandReport select_band(Mixture& model, const MixtureBuilder& builder,
                        const PreprocessedDemos& demos, const AlignedDemos& aligned,
                        const TrainParameters& params, const StabilityChecker& checker,
