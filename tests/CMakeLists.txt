@@ -30,6 +30,7 @@ endfunction()
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
 bmds_add_test(test_portable_log SOURCES test_portable_log.cpp LIBS bmds::runtime bmds::deterministic)
 bmds_add_test(test_smooth_field SOURCES test_smooth_field.cpp LIBS bmds::model)
+bmds_add_test(test_lyapunov_field SOURCES test_lyapunov_field.cpp LIBS bmds::model)
 target_compile_definitions(test_smooth_field PRIVATE BMDS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The loader tests write bad .mat files with libmatio.
@@ -50,6 +51,7 @@ bmds_add_test(test_train_repair SOURCES test_train_repair.cpp LIBS bmds::trainer
 target_include_directories(test_train_repair PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_train_certificate SOURCES test_train_certificate.cpp LIBS bmds::trainer)
 bmds_add_test(test_band_selection SOURCES test_band_selection.cpp LIBS bmds::trainer)
+bmds_add_test(test_train_lyapunov SOURCES test_train_lyapunov.cpp LIBS bmds::trainer)
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer bmds::evaluation LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 bmds_add_test(test_sha256 SOURCES test_sha256.cpp LIBS bmds::model)
@@ -286,6 +288,10 @@ if(TARGET bmds)
   add_test(NAME bmds_verify_passes_stable_model
     COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_stable_model.json --fine-grid 0 --random 32)
   set_tests_properties(bmds_verify_passes_stable_model PROPERTIES PASS_REGULAR_EXPRESSION "PASS: 288/288")
+  add_test(NAME bmds_verify_reports_what_a_robot_feels COMMAND ${CMAKE_COMMAND}
+    -DBMDS=$<TARGET_FILE:bmds> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/verify_feel_out
+    -DMODEL=${CMAKE_CURRENT_SOURCE_DIR}/data/example_trained.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/run_verify_feel.cmake)
   add_test(NAME bmds_verify_flags_spurious_attractor
     COMMAND bmds verify ${CMAKE_CURRENT_SOURCE_DIR}/data/verify_spurious_model.json --fine-grid 0 --random 32)
   set_tests_properties(bmds_verify_flags_spurious_attractor PROPERTIES

@@ -22,6 +22,7 @@ add_library(bmds_trainer STATIC
   src/density_table.cpp
   src/example_demonstrations.cpp
   src/gaussian_fit.cpp
+  src/lyapunov.cpp
   src/initial_model.cpp
   src/merge_step.cpp
   src/mixture.cpp

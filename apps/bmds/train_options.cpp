@@ -78,6 +78,17 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
       cmd.add_option("--band-width", options.band_width,
                      "Smooth field: fixed width of the band below D's edge, in log p (default: "
                      "chosen among --band-widths by leave-one-demo-out error and the certificate)");
+  cmd.add_flag("--lyapunov", p.lyapunov,
+               "Smooth field: make f descend a quadratic Lyapunov function learned from the "
+               "demos, everywhere (no trajectory can stop or cycle; f changes where the demos "
+               "climb it)");
+  cmd.add_option("--descent-rate", p.descent_rate,
+                 "With --lyapunov: the least speed along -grad V, x the demos' peak speed")
+      ->capture_default_str();
+  cmd.add_option("--descent-radius", p.descent_radius,
+                 "With --lyapunov: the least speed ramps down to 0 within sqrt(V) < this x the "
+                 "box diagonal")
+      ->capture_default_str();
   cmd.add_option("--band-widths", p.band_widths, "Smooth field: candidate band widths")
       ->delimiter(',')
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bmds/evaluation/bm_model.hpp"
+#include "bmds/evaluation/field_metrics.hpp"
 #include "bmds/evaluation/lasa.hpp"
 #include "bmds/evaluation/verifier.hpp"
 #include "bmds/model/input_error.hpp"
@@ -37,6 +38,25 @@ struct VerifyArgs {
   int random_starts = 256;
   unsigned long seed = 1;
 };
+
+// The figures `bmds benchmark` reports per model (a report, not a check).
+void print_feel(const evaluation::BmModel& model, const trainer::Demonstrations& demos,
+                const Eigen::VectorXd& target) {
+  for (const auto& d : demos) {
+    if (d.vel.cols() != d.pos.cols() || d.time.size() != d.pos.cols() || d.pos.cols() < 2) {
+      std::cout << "what a robot feels: not measured (" << d.source
+                << " carries no velocities or time stamps)\n";
+      return;
+    }
+  }
+  const evaluation::Box box = evaluation::demos_box(demos);
+  const evaluation::FieldMetrics fm = evaluation::measure_robot_feel(model, demos, box, target);
+  std::cout << "what a robot feels, over the demonstrations' box x3, relative to their peak speed "
+               "and acceleration: speed at most "
+            << fm.max_speed << " x, velocity jump between states 1e-4 L apart at most "
+            << fm.max_jump << " x, acceleration along " << fm.rollouts << " roll-outs at most "
+            << fm.max_acceleration << " x\n";
+}
 
 // Bounds the work per start (and its recorded path): 10^7 steps of a K = 10 model are ~10 s.
 constexpr double kMaxStepsPerStart = 1e7;
@@ -98,6 +118,7 @@ int run_verify(const VerifyArgs& args) {
   }
   const evaluation::VerifyReport report = evaluation::verify(model, o);
   std::cout << evaluation::format_report(report, o);
+  if (!demos.empty()) print_feel(model, demos, file.target);
   return report.passed() && checks.certificate_problem.empty() ? 0 : 1;
 }
 

@@ -132,7 +132,16 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
       << ";\n";
   out << "/// kSmooth: |f| <= this (0: no cap)\n";
   out << "inline constexpr Scalar kSpeedCap = " << emit.literal(field.speed_cap, "speed_cap")
-      << ";\n\n";
+      << ";\n";
+  const bool lyapunov = !packed.lyapunov.empty();
+  if (lyapunov) {
+    out << "/// f descends V = xi^T P xi at least this fast (ramping down within kDescentRadius)\n";
+    out << "inline constexpr Scalar kDescentRate = "
+        << emit.literal(field.descent_rate, "descent_rate") << ";\n";
+    out << "inline constexpr Scalar kDescentRadius = "
+        << emit.literal(field.descent_radius, "descent_radius") << ";\n";
+  }
+  out << "\n";
 
   emit.array(out, "kTarget", "kDim", packed.target, per_line, 0, "",
              "xi*, the attractor, in the original coordinates");
@@ -156,6 +165,10 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
              "v^k, unit normal of the hyperplane Phi^k along the motion (Eq. 14)");
   emit.array(out, "kPlaneSlope", "kNumGaussians", packed.plane_slope, per_line, 0, "",
              "kSmooth: slope of each plane's blend (0: a hard plane)");
+  if (lyapunov) {
+    emit.array(out, "kLyapunov", "kDim * kDim", packed.lyapunov, per_line, 0, "",
+               "P of the Lyapunov function V = xi^T P xi the field descends, row-major");
+  }
   Emitter::int_array(out, "kParent", packed.parent,
                      "the next Gaussian towards the target (0-based; -1: G^1)");
   Emitter::int_array(out, "kFirstChild", packed.first_child,
@@ -172,7 +185,9 @@ std::string generate_header(const model::ModelFile& model, const HeaderOptions& 
          "                            kInvChol, kLogNorm,      kA,          kB,\n"
          "                            kNormal,  kLogDeltaK,    kParent,     kFirstChild,\n"
          "                            kNextSibling, kForm,     kBandWidth,  kPlaneSlope,\n"
-         "                            kSpeedCap};\n\n";
+         "                            kSpeedCap,    "
+      << (lyapunov ? "kLyapunov, kDescentRate, kDescentRadius" : "nullptr,   0,           0")
+      << "};\n\n";
   out << "/// f(xi): Eq. 10, or its continuous form (bmds::evaluate). Real-time safe: yes.\n";
   out << "inline Evaluation evaluate(const State& xi) noexcept { return bmds::evaluate(kModel, "
          "xi); }\n\n";

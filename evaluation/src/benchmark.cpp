@@ -211,17 +211,7 @@ double verified_wide(const MotionModel& m, const Box& box, const Eigen::VectorXd
 
 void measure_feel(const MotionModel& m, const trainer::Demonstrations& train, const Box& box,
                   const Eigen::VectorXd& target, BenchmarkRow& row) {
-  FieldMetricsOptions fo;  // 10^4 speed probes, 32 lines of 3 x 10^4 steps, 64 + demos roll-outs
-  fo.grid = 100;
-  fo.lines = 16;
-  fo.rollout_grid = 8;
-  fo.box = enlarge(box, 2.0);
-  fo.target = target;
-  fo.length = box.diagonal();
-  demo_peaks(train, fo.peak_speed, fo.peak_acceleration);
-  std::vector<Eigen::VectorXd> starts;
-  for (const auto& demo : train) starts.push_back(demo.pos.col(0));
-  const FieldMetrics fm = measure_field(m, fo, starts);
+  const FieldMetrics fm = measure_robot_feel(m, train, box, target);
   row.max_speed = fm.max_speed;
   row.max_jump = fm.max_jump;
   row.max_rollout_speed = fm.max_rollout_speed;

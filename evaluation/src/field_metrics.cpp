@@ -154,4 +154,19 @@ FieldMetrics measure_field(const MotionModel& model, const FieldMetricsOptions& 
   return m;
 }
 
+FieldMetrics measure_robot_feel(const MotionModel& model, const trainer::Demonstrations& demos,
+                                const Box& box, const Eigen::VectorXd& target) {
+  FieldMetricsOptions fo;
+  fo.grid = 100;
+  fo.lines = 16;
+  fo.rollout_grid = 8;
+  fo.box = enlarge(box, 2.0);
+  fo.target = target;
+  fo.length = box.diagonal();
+  demo_peaks(demos, fo.peak_speed, fo.peak_acceleration);
+  std::vector<Eigen::VectorXd> starts;
+  for (const auto& demo : demos) starts.push_back(demo.pos.col(0));
+  return measure_field(model, fo, starts);
+}
+
 }  // namespace bmds::evaluation

@@ -50,6 +50,11 @@ std::string field_digest(const ModelFile& model) {
   w.number(model.field.band_width);
   w.number(model.field.plane_softness);
   w.number(model.field.speed_cap);
+  if (model.field.lyapunov.size() > 0) {  // absent: the digest of a field without one
+    w.numbers(model.field.lyapunov);
+    w.number(model.field.descent_rate);
+    w.number(model.field.descent_radius);
+  }
   w.integer(static_cast<std::int64_t>(model.parents.size()));
   for (int parent : model.parents) w.integer(parent);
   w.integer(static_cast<std::int64_t>(model.gaussians.size()));

@@ -1,5 +1,6 @@
 #include "bmds/model/model_file.hpp"
 
+#include <Eigen/Cholesky>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -91,8 +92,25 @@ class Reader {
   std::string file_;
 };
 
+// The optional "lyapunov" block of a smooth field: P symmetric positive definite, the rate and
+// the radius positive.
+void read_lyapunov(const Reader& rd, const json& j, int d, FieldSpec& f) {
+  if (!f.smooth) rd.fail("field.lyapunov", "only a smooth field descends a Lyapunov function");
+  f.lyapunov = rd.matrix(rd.member(j, "P", "field.lyapunov."), d, d, "field.lyapunov.P");
+  if (!(f.lyapunov - f.lyapunov.transpose()).isZero(0.0))
+    rd.fail("field.lyapunov.P", "must be symmetric");
+  if (Eigen::LLT<Eigen::MatrixXd>(f.lyapunov).info() != Eigen::Success)
+    rd.fail("field.lyapunov.P", "must be positive definite");
+  f.descent_rate =
+      rd.number(rd.member(j, "descent_rate", "field.lyapunov."), "field.lyapunov.descent_rate");
+  f.descent_radius =
+      rd.number(rd.member(j, "descent_radius", "field.lyapunov."), "field.lyapunov.descent_radius");
+  if (!(f.descent_rate > 0.0)) rd.fail("field.lyapunov.descent_rate", "must be > 0");
+  if (!(f.descent_radius > 0.0)) rd.fail("field.lyapunov.descent_radius", "must be > 0");
+}
+
 // Version 2's "field" block; version 1 files are the paper's field (FieldSpec's defaults).
-FieldSpec read_field(const Reader& rd, const json& j) {
+FieldSpec read_field(const Reader& rd, const json& j, int d) {
   FieldSpec f;
   const json& form = rd.member(j, "form", "field.");
   if (!form.is_string() || (form != "paper" && form != "smooth"))
@@ -104,6 +122,7 @@ FieldSpec read_field(const Reader& rd, const json& j) {
   if (f.band_width < 0.0) rd.fail("field.band_width", "must be >= 0");
   if (f.plane_softness < 0.0) rd.fail("field.plane_softness", "must be >= 0");
   if (f.speed_cap < 0.0) rd.fail("field.speed_cap", "must be >= 0");
+  if (j.contains("lyapunov")) read_lyapunov(rd, j.at("lyapunov"), d, f);
   return f;
 }
 
@@ -181,10 +200,15 @@ std::string model_file_text(const ModelFile& model) {
                          {"samples", json::array({g.first_sample, g.last_sample})}});
   }
   const FieldSpec& f = model.field;
-  const json field = {{"form", f.smooth ? "smooth" : "paper"},
-                      {"band_width", f.band_width},
-                      {"plane_softness", f.plane_softness},
-                      {"speed_cap", f.speed_cap}};
+  json field = {{"form", f.smooth ? "smooth" : "paper"},
+                {"band_width", f.band_width},
+                {"plane_softness", f.plane_softness},
+                {"speed_cap", f.speed_cap}};
+  if (f.lyapunov.size() > 0) {
+    field["lyapunov"] = {{"P", matrix_json(f.lyapunov)},
+                         {"descent_rate", f.descent_rate},
+                         {"descent_radius", f.descent_radius}};
+  }
   json doc = {{"format", kModelFormat},
               {"version", kModelFormatVersion},
               {"dim", model.dim},
@@ -261,7 +285,7 @@ ModelFile parse_model_file(std::string_view text, const std::string& name) {
     }
     model.gaussians.push_back(std::move(rec));
   }
-  if (model.version >= 2) model.field = read_field(rd, rd.member(doc, "field", ""));
+  if (model.version >= 2) model.field = read_field(rd, rd.member(doc, "field", ""), d);
   if (doc.contains("parents"))
     model.parents = read_parents(rd, doc.at("parents"), gaussians.size());
   if (doc.contains("parameters")) model.parameters = doc.at("parameters");

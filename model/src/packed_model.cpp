@@ -24,7 +24,10 @@ PackedView PackedModel::view() const {
                     field.smooth ? FieldForm::kSmooth : FieldForm::kPaper,
                     field.band_width,
                     plane_slope.data(),
-                    field.speed_cap};
+                    field.speed_cap,
+                    lyapunov.empty() ? nullptr : lyapunov.data(),
+                    field.descent_rate,
+                    field.descent_radius};
 }
 
 namespace {
@@ -109,10 +112,21 @@ PackedModel pack_model(const Eigen::VectorXd& target, const std::vector<Gaussian
         "the field's band width, plane softness and speed cap must be "
         "finite and >= 0");
   }
+  const Eigen::MatrixXd& P = field.lyapunov;
+  if (P.size() > 0 &&
+      (!field.smooth || P.rows() != d || P.cols() != d || !P.allFinite() ||
+       !(field.descent_rate > 0.0) || !(field.descent_radius > 0.0) ||
+       !std::isfinite(field.descent_rate) || !std::isfinite(field.descent_radius))) {
+    throw std::invalid_argument(
+        "the field's Lyapunov function needs a smooth field, a finite d x d P and a positive "
+        "descent rate and radius");
+  }
   PackedModel p;
   p.dim = d;
   p.num_gaussians = num_k;
   p.field = field;
+  for (Eigen::Index i = 0; i < P.rows(); ++i)
+    for (Eigen::Index j = 0; j < P.cols(); ++j) p.lyapunov.push_back(P(i, j));
   p.plane_slope.resize(static_cast<size_t>(num_k));
   pack_tree(parents, num_k, p);
   p.target.assign(target.data(), target.data() + d);

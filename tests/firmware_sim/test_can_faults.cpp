@@ -81,6 +81,9 @@ struct CorruptibleAttractor {
             bmds::FieldForm::kPaper,
             0.0,
             plane_slope,
+            0.0,
+            nullptr,
+            0.0,
             0.0};
   }
 };

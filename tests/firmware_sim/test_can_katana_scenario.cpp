@@ -1,5 +1,6 @@
 // The Katana obstacle scenario of the main job (scripts/run-main), asserted: a BM model trained
-// on the generated demonstrations (count 5, seed 2, `bmds train` defaults) drives the six
+// on the generated demonstrations (count 5, seed 2, `bmds train --smooth-field --lyapunov`, as
+// the main job trains it) drives the six
 // simulated servos over the virtual CAN bus from every demo start and from 20 random starts near
 // them, with a push mid-motion (elbow +0.1 rad at 2 s). Every run must end with the tool within
 // 1 cm of the target, keep the arm's links 2 cm from the box, command nothing outside the
@@ -13,6 +14,7 @@
 #include "bmds/firmware_sim/katana_task.hpp"
 #include "bmds/runtime/random.hpp"
 #include "katana_rig_fixture.hpp"
+#include "support/trajectories.hpp"
 #include "trained_model.hpp"
 
 using namespace bmds::fw;
@@ -72,8 +74,11 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
   const std::uint64_t demo_seed = 2, start_seed = 1001;
   INFO("demo seed " << demo_seed << ", random-start seed " << start_seed);
   const auto demos = katana::generate_demos(task, 5, demo_seed, 0.01);
-  const auto model =
-      test::train_on_csv<katana::kJoints>(katana::demos_to_csv(demos), "katana_scenario_demos.csv");
+  bmds::trainer::TrainParameters params;  // the main job's
+  params.smooth_field = true;
+  params.lyapunov = true;
+  const auto model = test::train_on_csv<katana::kJoints>(katana::demos_to_csv(demos),
+                                                         "katana_scenario_demos.csv", params);
   const int k = model->view.num_gaussians;
   INFO("trained K = " << k);
   REQUIRE(k >= 2);
@@ -125,4 +130,43 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
       "clearance %.4f m (required %.3f), latest settling %.2f s, closest joint limit %.3f rad\n",
       k, starts.size(), worst_error, kToleranceM, worst_clearance, kClearanceM, worst_settle,
       worst_margin);
+}
+
+TEST_CASE("Katana demos: the main job's field converges from random starts over the box x1.5") {
+  // The paper's field (the control) ends at spurious attractors at D's edge from some of them:
+  // the demos leave the target before they turn to it, and A^1 xi outside D pulls back.
+  const katana::Task task;
+  const auto demos = katana::generate_demos(task, 5, 2, 0.01);
+  const std::string csv = katana::demos_to_csv(demos);
+  bmds::trainer::TrainParameters main_job;
+  main_job.smooth_field = true;
+  main_job.lyapunov = true;
+  const auto shipped = test::train_on_csv<katana::kJoints>(csv, "katana_box_demos.csv", main_job);
+  const auto paper = test::train_on_csv<katana::kJoints>(csv, "katana_box_demos.csv");
+
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(katana::kJoints, 1e300), hi = -lo;
+  for (const auto& d : demos) {
+    for (const Joints& q : d.q_rad) {
+      const Eigen::Map<const Eigen::VectorXd> x(q.data(), katana::kJoints);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  bmds::Random<bmds::SplitMix64> rng(7);
+  std::vector<Eigen::VectorXd> starts;
+  for (int i = 0; i < 256; ++i) {
+    Eigen::VectorXd x(katana::kJoints);
+    for (int j = 0; j < katana::kJoints; ++j) {
+      const double half = 0.75 * (hi[j] - lo[j]), centre = 0.5 * (hi[j] + lo[j]);
+      x[j] = rng.uniform(centre - half, centre + half);
+    }
+    starts.push_back(x);
+  }
+  const double radius = 0.01 * (hi - lo).norm();
+  const auto ours = bmds::test::rollouts(shipped->result.model, starts, radius, 0.005, 60.0);
+  const auto theirs = bmds::test::rollouts(paper->result.model, starts, radius, 0.005, 60.0);
+  std::printf("katana box x1.5: %d of %d random starts converge (paper field: %d)\n",
+              ours.converged, ours.starts, theirs.converged);
+  CHECK(ours.converged == ours.starts);
+  CHECK(theirs.converged < theirs.starts);
 }

@@ -1,5 +1,5 @@
 // Trains a BM model on generated demonstrations exactly as `bmds train FILE.csv` does (the CSV
-// is written to a file and loaded by the trainer's loader, default options), and offers it to
+// is written to a file and loaded by the trainer's loader), and offers it to
 // the controller as a fixed-dimension view (the vectors a generated header has) with room for
 // 64 Gaussians (the evaluator's per-call scratch; the trainer's own view has room for 2,048).
 #pragma once
@@ -25,17 +25,18 @@ struct TrainedModel {
   View view{};
 };
 
-/// Writes `csv` to `file_name` (in the test's working directory), trains with default
-/// parameters. Throws what the trainer throws.
+/// Writes `csv` to `file_name` (in the test's working directory), trains with `params`.
+/// Throws what the trainer throws.
 template <int N>
-std::unique_ptr<TrainedModel<N>> train_on_csv(const std::string& csv,
-                                              const std::string& file_name) {
+std::unique_ptr<TrainedModel<N>> train_on_csv(
+    const std::string& csv, const std::string& file_name,
+    const bmds::trainer::TrainParameters& params = bmds::trainer::TrainParameters{}) {
   bmds::model::write_file_atomically(file_name, csv);
   const bmds::trainer::Demonstrations demos =
       bmds::trainer::load_demonstrations({file_name}, bmds::trainer::LoadOptions{});
   std::remove(file_name.c_str());
   auto m = std::make_unique<TrainedModel<N>>();
-  m->result = bmds::trainer::train(demos, bmds::trainer::TrainParameters{});
+  m->result = bmds::trainer::train(demos, params);
   const bmds::model::ModelFile& model = m->result.model;
   m->packed = bmds::model::pack_model(model);
   if (m->packed.num_gaussians > TrainedModel<N>::kMaxK)

@@ -9,7 +9,7 @@
 #include "bmds/runtime/integrate.hpp"
 #include "bmds/runtime/model_view.hpp"
 
-static_assert(bmds::kRuntimeFormatVersion == 2, "example: header generated for another runtime format; regenerate it with bmds codegen");
+static_assert(bmds::kRuntimeFormatVersion == 3, "example: header generated for another runtime format; regenerate it with bmds codegen");
 
 namespace example {
 
@@ -180,7 +180,7 @@ inline constexpr View kModel{kDim,     kNumGaussians, kTarget,     kMuX,
                             kInvChol, kLogNorm,      kA,          kB,
                             kNormal,  kLogDeltaK,    kParent,     kFirstChild,
                             kNextSibling, kForm,     kBandWidth,  kPlaneSlope,
-                            kSpeedCap};
+                            kSpeedCap,    nullptr,   0,           0};
 
 /// f(xi): Eq. 10, or its continuous form (bmds::evaluate). Real-time safe: yes.
 inline Evaluation evaluate(const State& xi) noexcept { return bmds::evaluate(kModel, xi); }

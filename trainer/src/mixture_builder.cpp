@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bmds/trainer/lyapunov.hpp"
+
 namespace bmds::trainer {
 
 MixtureBuilder::MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemos& aligned,
@@ -11,7 +13,7 @@ MixtureBuilder::MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemo
       params_(params),
       fit_{aligned, params, demos.diag, demos.v_max},
       training_(training_points(aligned)),
-      field_(field_spec(params, demos.v_max)) {}
+      field_(field_spec(params, demos)) {}
 
 std::vector<SampleRange> MixtureBuilder::initial_ranges() const {
   const int t = aligned_.num_samples;
@@ -78,13 +80,18 @@ Mixture MixtureBuilder::finish(std::vector<model::GaussianRecord> gs) {
   return assemble(std::move(gs), params_.alpha, training_, field_);
 }
 
-model::FieldSpec field_spec(const TrainParameters& params, double v_max) {
+model::FieldSpec field_spec(const TrainParameters& params, const PreprocessedDemos& demos) {
   model::FieldSpec field;
   field.smooth = params.smooth_field;
   if (field.smooth) {
     field.band_width = params.band_width;
     field.plane_softness = params.plane_softness;
-    field.speed_cap = params.speed_cap * v_max;
+    field.speed_cap = params.speed_cap * demos.v_max;
+  }
+  if (field.smooth && params.lyapunov) {
+    field.lyapunov = learn_lyapunov(demos);
+    field.descent_rate = params.descent_rate * demos.v_max;
+    field.descent_radius = params.descent_radius * demos.diag;
   }
   return field;
 }

@@ -47,4 +47,11 @@ void demo_peaks(const trainer::Demonstrations& demos, double& peak_speed,
 FieldMetrics measure_field(const MotionModel& model, const FieldMetricsOptions& options,
                            const std::vector<Eigen::VectorXd>& extra_starts = {});
 
+/// What a robot feels, as `bmds benchmark` and `bmds verify` report it: measure_field over the
+/// demos' box x3 (10^4 speed probes, 16 continuity lines, an 8 x 8 grid of roll-outs and the
+/// demos' starts), relative to the demos' peaks. `box` is the demos' own box; the demos need
+/// velocities and time stamps.
+FieldMetrics measure_robot_feel(const MotionModel& model, const trainer::Demonstrations& demos,
+                                const Box& box, const Eigen::VectorXd& target);
+
 }  // namespace bmds::evaluation

@@ -64,6 +64,9 @@ class LinearAttractorModel : public ModelView<double, N, 1> {
                 FieldForm::kPaper,
                 0.0,
                 data_.plane_slope,
+                0.0,
+                nullptr,
+                0.0,
                 0.0};
   }
 

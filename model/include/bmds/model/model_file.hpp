@@ -22,6 +22,11 @@ struct FieldSpec {
   double plane_softness = 0.0;  ///< the plane blend rises over 2 x this many stds of Sxx^k
                                 ///< along v^k past Phi^k; 0: hard
   double speed_cap = 0.0;       ///< |f| <= this, in state units per second; 0: no cap
+  /// P of V = xi^T P xi (d x d, symmetric positive definite) that the smooth field is made to
+  /// descend everywhere (runtime: descend_lyapunov); empty: none.
+  Eigen::MatrixXd lyapunov;
+  double descent_rate = 0.0;    ///< the least descent speed along -P xi / |P xi| [units / s]
+  double descent_radius = 0.0;  ///< within sqrt(V) < this the least speed ramps down to 0
 };
 
 /// Limits of the reader, checked before the document is built (docs/model-format.md): the

@@ -26,6 +26,7 @@ struct PackedModel {
   std::vector<int> parent, first_child, next_sibling;
   FieldSpec field;
   std::vector<double> plane_slope;
+  std::vector<double> lyapunov;  ///< P row-major, empty when the field has none
 
   /// A view over this storage; valid while *this lives and is not modified.
   PackedView view() const;

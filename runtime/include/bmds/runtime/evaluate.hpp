@@ -409,10 +409,47 @@ inline void cap_speed(Scalar* f, int d, Scalar cap) noexcept {
   for (int i = 0; i < d; ++i) f[i] *= scale;
 }
 
+/// EXTENSION (docs/interpretation.md): the least change of f, along P xi, after which
+/// (P xi) . f <= -sigma |P xi| with sigma = descent_rate x min(1, sqrt(V) / descent_radius),
+/// V = xi^T P xi. Then dV/dt = 2 (P xi) . f < 0 away from the target wherever f was zero or
+/// pointed anywhere: V is a Lyapunov function of the field, and every trajectory converges.
+/// Continuous in x and f; computed on x / max|x_i|, so that no finite state overflows.
+/// Real-time safe.
+template <typename View>
+inline void descend_lyapunov(const View& model, const typename View::Scalar* x,
+                             typename View::Scalar* f) noexcept {
+  using Scalar = typename View::Scalar;
+  const int d = dim_of(model);
+  Scalar largest = 0;
+  for (int i = 0; i < d; ++i) {
+    const Scalar magnitude = x[i] < Scalar(0) ? -x[i] : x[i];
+    if (magnitude > largest) largest = magnitude;
+  }
+  if (!(largest > Scalar(0))) return;  // the target: f(0) = 0 by (a)
+  Scalar g[max_dim_of(View::Dim)];     // P x / largest
+  Scalar gg = 0, gf = 0, v = 0;
+  for (int i = 0; i < d; ++i) {
+    Scalar sum = 0;
+    for (int j = 0; j < d; ++j) sum += model.lyapunov[i * d + j] * (x[j] / largest);
+    g[i] = sum;
+    gg += sum * sum;
+    gf += sum * f[i];
+    v += (x[i] / largest) * sum;
+  }
+  if (!(gg > Scalar(0))) return;
+  const Scalar norm_g = std::sqrt(gg);
+  const Scalar root_v = largest * std::sqrt(v > Scalar(0) ? v : Scalar(0));
+  const Scalar ramp = root_v < model.descent_radius ? root_v / model.descent_radius : Scalar(1);
+  const Scalar need = gf + model.descent_rate * ramp * norm_g;
+  if (!(need > Scalar(0))) return;
+  const Scalar scale = need / gg;
+  for (int i = 0; i < d; ++i) f[i] -= scale * g[i];
+}
+
 /// EXTENSION (docs/interpretation.md): the continuous field. Inside D, the blended Eq. 10; in
 /// the band log delta - w < log p < log delta, beta f_D + (1 - beta) A^1 xi with
 /// beta = smoothstep((log p - log delta + w) / w); below the band, A^1 xi (as the paper outside
-/// D); then |f| capped. Real-time safe.
+/// D); then made to descend V when the model has one; then |f| capped. Real-time safe.
 template <typename View>
 inline void smooth_velocity(const View& model, const typename View::Scalar* x,
                             const typename View::Scalar* log_n,
@@ -447,6 +484,7 @@ inline void smooth_velocity(const View& model, const typename View::Scalar* x,
     for (int i = 0; i < d; ++i) f[i] = beta * f[i] + (Scalar(1) - beta) * fallback[i];
     if (beta == Scalar(0)) result.region = result.branch = 0;
   }
+  if (model.lyapunov != nullptr) descend_lyapunov(model, x, f);
   if (model.speed_cap > Scalar(0)) cap_speed(f, d, model.speed_cap);
 }
 

@@ -17,7 +17,7 @@
 namespace bmds {
 
 /// Version of the runtime's data layout; generated headers static_assert against it.
-inline constexpr int kRuntimeFormatVersion = 2;
+inline constexpr int kRuntimeFormatVersion = 3;
 
 /// Which field the view describes (docs/interpretation.md).
 enum class FieldForm : unsigned char {
@@ -70,6 +70,13 @@ struct ModelView {
   const Scalar* plane_slope;
   /// kSmooth: |f| is scaled down to at most this (a positive rescaling: paths unchanged).
   Scalar speed_cap;
+  /// kSmooth: [d][d] P of a Lyapunov function V = xi^T P xi (symmetric positive definite) that
+  /// f is made to descend everywhere; nullptr: none.
+  const Scalar* lyapunov;
+  /// kSmooth with lyapunov: f's component along -P xi / |P xi| is at least descent_rate x
+  /// min(1, sqrt(V) / descent_radius).
+  Scalar descent_rate;
+  Scalar descent_radius;
 };
 
 /// The same model data through another view type of the same scalar (e.g. the trainer's
@@ -77,10 +84,26 @@ struct ModelView {
 template <typename To, typename From>
 constexpr To view_as(const From& v) noexcept {
   static_assert(std::is_same_v<typename To::Scalar, typename From::Scalar>, "same scalar type");
-  return To{
-      v.dim,        v.num_gaussians, v.target,      v.mu_x,   v.inv_chol,    v.log_norm,     v.A,
-      v.B,          v.normal,        v.log_delta_k, v.parent, v.first_child, v.next_sibling, v.form,
-      v.band_width, v.plane_slope,   v.speed_cap};
+  return To{v.dim,
+            v.num_gaussians,
+            v.target,
+            v.mu_x,
+            v.inv_chol,
+            v.log_norm,
+            v.A,
+            v.B,
+            v.normal,
+            v.log_delta_k,
+            v.parent,
+            v.first_child,
+            v.next_sibling,
+            v.form,
+            v.band_width,
+            v.plane_slope,
+            v.speed_cap,
+            v.lyapunov,
+            v.descent_rate,
+            v.descent_radius};
 }
 
 }  // namespace bmds

@@ -65,7 +65,8 @@ class MixtureBuilder {
 };
 
 /// The field of the parameters: the paper's, or the smooth one with its speed cap in state units
-/// (the parameter is a multiple of the demos' peak speed `v_max`).
-model::FieldSpec field_spec(const TrainParameters& params, double v_max);
+/// (the parameter is a multiple of the demos' peak speed), and its Lyapunov function learned
+/// from the demos when asked for.
+model::FieldSpec field_spec(const TrainParameters& params, const PreprocessedDemos& demos);
 
 }  // namespace bmds::trainer

@@ -55,7 +55,12 @@ struct TrainParameters {
   bool smooth_field = false;
   double plane_softness = 1.0;  ///< plane blends rise over 2 x this many stds past Phi^k
   double speed_cap = 1.2;       ///< |f| <= this x the demos' peak speed; 0: no cap
-  double band_width = 2.0;      ///< w while merging (in D the field does not depend on it)
+  /// Smooth field: f is made to descend V = xi^T P xi everywhere, P learned from the demos
+  /// (trainer/lyapunov.hpp): a Lyapunov function, so no trajectory can stop or cycle.
+  bool lyapunov = false;
+  double descent_rate = 0.05;    ///< the least descent speed, x the demos' peak speed
+  double descent_radius = 0.02;  ///< within sqrt(V) < this x L, the least speed ramps to 0
+  double band_width = 2.0;       ///< w while merging (in D the field does not depend on it)
   /// Candidates for the final w, chosen by LODO error subject to the certificate (empty: keep
   /// band_width).
   std::vector<double> band_widths = {2.0, 4.0, 8.0, 16.0, 32.0};
