@@ -30,7 +30,6 @@ endfunction()
 bmds_add_test(test_portable_exp SOURCES test_portable_exp.cpp LIBS bmds::runtime bmds::deterministic)
 bmds_add_test(test_portable_log SOURCES test_portable_log.cpp LIBS bmds::runtime bmds::deterministic)
 bmds_add_test(test_smooth_field SOURCES test_smooth_field.cpp LIBS bmds::model)
-bmds_add_test(test_lyapunov_field SOURCES test_lyapunov_field.cpp LIBS bmds::model)
 target_compile_definitions(test_smooth_field PRIVATE BMDS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The loader tests write bad .mat files with libmatio.
@@ -133,6 +132,7 @@ add_test(NAME runtime_eigen_no_malloc COMMAND test_eigen_no_malloc)
 add_test(NAME runtime_eigen_no_malloc_positive_control COMMAND test_eigen_no_malloc --allocate)
 set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
   PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
+bmds_add_runtime_test(test_lyapunov_field SOURCES test_lyapunov_field.cpp LIBS bmds::model)
 bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
   LIBS bmds::runtime bmds::model bmds::deterministic)
 

@@ -127,6 +127,8 @@ TEST_CASE("the golden headers are exactly what the generator emits today (drift 
       {"random_d3_k6.json", "random3", ScalarType::kDouble, "random_d3_k6_double.hpp"},
       {"example_trained.json", "example", ScalarType::kDouble, "example_trained_double.hpp"},
       {"example_trained.json", "examplef", ScalarType::kFloat, "example_trained_float.hpp"},
+      {"example_lyapunov.json", "examplelyap", ScalarType::kDouble, "example_lyapunov_double.hpp"},
+      {"example_lyapunov.json", "examplelyapf", ScalarType::kFloat, "example_lyapunov_float.hpp"},
   };
   for (const auto& g : goldens) {
     INFO(g.header << " (regenerate with scripts/update_golden_headers)");

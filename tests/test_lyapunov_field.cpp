@@ -2,7 +2,8 @@
 // descend_lyapunov): on a two-Gaussian model whose upstream Gaussian drives away from the
 // target, the band's blend has a spurious equilibrium (the control); with P, (P xi) . f stays
 // below -sigma |P xi| everywhere, the equilibrium is gone, every trajectory converges and the
-// field stays continuous. The model file carries P and refuses a bad one by name.
+// field stays continuous. The model file carries P and refuses a bad one by name; the generated
+// headers of a model trained with P evaluate it as the trainer's view does.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +16,9 @@
 #include "bmds/model/model_file.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/runtime/evaluate.hpp"
+#include "example_lyapunov_double.hpp"
+#include "example_lyapunov_float.hpp"
+#include "support/state_samples.hpp"
 
 namespace {
 
@@ -158,4 +162,42 @@ TEST_CASE("a model file carries P and names a bad one") {
   bad.field.band_width = bad.field.plane_softness = 0.0;
   refused(bad, "field.lyapunov");
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("the generated headers of a model with P: the trainer view's bits, and they descend V") {
+  const ModelFile m =
+      bmds::model::read_model_file(std::string(BMDS_TEST_DATA_DIR) + "/example_lyapunov.json");
+  REQUIRE(m.field.lyapunov.rows() == 2);
+  REQUIRE(examplelyap::kModel.lyapunov != nullptr);
+  const auto packed = bmds::model::pack_model(m);
+  ModelFile without = m;
+  without.field.lyapunov.resize(0, 0);
+  const auto plain = bmds::model::pack_model(without);
+  const Eigen::Matrix2d P = m.field.lyapunov;
+  int mismatches = 0, climbing = 0, plain_too_slow = 0;
+  double worst = -1e300, worst_float = -1e300;  // (P x . f + sigma |P x|) / |P x|: <= 0
+  for (const auto& state : bmds::test::sample_states(m, 20000, 17, 1e6)) {
+    const Eigen::Vector2d x = state;
+    const auto header = examplelyap::evaluate(examplelyap::State(x));
+    const auto view = bmds::evaluate(packed.view(), State(Eigen::VectorXd(x)));
+    mismatches += header.velocity[0] != view.velocity[0] || header.velocity[1] != view.velocity[1];
+    const Eigen::Vector2d centred = x - m.target, g = P * centred;
+    if (!(g.norm() > 1e-9 * m.field.descent_radius)) continue;
+    const double sigma =
+        m.field.descent_rate * std::min(1.0, std::sqrt(centred.dot(g)) / m.field.descent_radius);
+    const Eigen::Vector2d f(header.velocity[0], header.velocity[1]);
+    const auto single = examplelyapf::evaluate(examplelyapf::State(x.cast<float>()));
+    const Eigen::Vector2d ff(single.velocity[0], single.velocity[1]);
+    climbing += !(g.dot(f) < 0.0);  // the cap rescales f by a positive factor: V still falls
+    if (!(f.norm() < 0.999 * m.field.speed_cap)) continue;  // uncapped: the least descent
+    worst = std::max(worst, (g.dot(f) + sigma * g.norm()) / (sigma * g.norm()));
+    worst_float = std::max(worst_float, (g.dot(ff) + sigma * g.norm()) / (sigma * g.norm()));
+    const auto p = bmds::evaluate(plain.view(), State(Eigen::VectorXd(x)));
+    plain_too_slow += g.dot(Eigen::Vector2d(p.velocity[0], p.velocity[1])) + sigma * g.norm() > 0;
+  }
+  CHECK(mismatches == 0);
+  CHECK(climbing == 0);
+  CHECK(worst <= 1e-9);        // relative to the least descent: rounding only
+  CHECK(worst_float <= 1e-2);  // float's rounding of the same arithmetic
+  CHECK(plain_too_slow > 0);   // the control: without P the same field does not descend so
 }
