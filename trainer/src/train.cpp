@@ -177,6 +177,19 @@ Round train_round(MixtureBuilder& builder, TrainingChecks& checks, const Initial
   return r;
 }
 
+// The smooth field's band width for the merges (band_selection.hpp), set on the builder and on
+// the initial model before its checks.
+void choose_merging_band(MixtureBuilder& builder, InitialModel& initial,
+                         const PreprocessedDemos& pre, const TrainParameters& params,
+                         const ProgressFn& progress) {
+  if (!initial.model.packed.field.smooth || params.band_widths.empty()) return;
+  const double w = merging_band_width(initial.model, pre, params,
+                                      convergence_starts(pre, params, kStartsSeed + params.seed));
+  builder.set_band_width(w);
+  initial.model.packed.field.band_width = w;
+  if (progress) progress("merging with band width " + std::to_string(w));
+}
+
 // A certificate that the validation refutes is repaired, not shipped: the fresh points where the
 // final model newly violates (b) join the check and acceptance sets, and training runs again,
 // validated on other fresh points, up to validation_rounds times.
@@ -230,13 +243,7 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
 
   MixtureBuilder builder(pre, aligned, params);
   InitialModel initial = build_initial_model(builder, params, progress);
-  if (initial.model.packed.field.smooth && !params.band_widths.empty()) {
-    const double w = merging_band_width(initial.model, pre, params,
-                                        convergence_starts(pre, params, kStartsSeed + params.seed));
-    builder.set_band_width(w);
-    initial.model.packed.field.band_width = w;
-    if (progress) progress("merging with band width " + std::to_string(w));
-  }
+  choose_merging_band(builder, initial, pre, params, progress);
   TrainingChecks checks =
       make_checks(builder, initial, pre, aligned, params, report.repair, out.warnings, progress);
   Round round =
