@@ -100,6 +100,7 @@ ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::Vector
                            const IntegrationSettings& settings, bool stop_at_failure) {
   ConvergenceResult result;
   result.starts = static_cast<int>(starts.size());
+  result.dt_s = settings.dt_s;
   const model::PackedView view = model.view();
   const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
   const double radius2 = settings.radius * settings.radius;

@@ -133,8 +133,8 @@ void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
   report.a1_spectral_radius = spectral_radius(final_model.gaussians.front().A);
   report.initial_checks = counts_of(initial.checks);
   const IntegrationSettings settings = integration_settings(final_model, pre, report.parameters);
-  report.convergence = {c.starts,      c.converged,     c.slowest_s,
-                        settings.dt_s, settings.radius, c.domain_switches};
+  report.convergence = {c.starts, c.converged,     c.slowest_s,
+                        c.dt_s,   settings.radius, c.domain_switches};
   report.dropped_leading = pre.dropped_leading;
   report.dropped_stationary = pre.dropped_stationary;
   report.box_min = pre.box_min + pre.target;

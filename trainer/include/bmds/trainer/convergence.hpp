@@ -17,6 +17,7 @@ struct ConvergenceResult {
   int converged = 0;
   double slowest_s = 0.0;    ///< longest time to reach the ball among converged starts
   long domain_switches = 0;  ///< in/out of D switches along all trajectories (chattering)
+  double dt_s = 0.0;         ///< the Euler step it ran at
   std::vector<Eigen::VectorXd> failed;       ///< starts that did not converge (target-centred)
   std::vector<Eigen::VectorXd> failed_ends;  ///< where their trajectories were at the end
   bool all() const { return converged == starts; }
