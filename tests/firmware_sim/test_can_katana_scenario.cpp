@@ -5,7 +5,8 @@
 // them, with a push mid-motion (elbow +0.1 rad at 2 s). Every run must end with the tool within
 // 1 cm of the target, keep the arm's links 2 cm from the box, command nothing outside the
 // limits, raise no fault, and have re-synchronized after the push and converged again. The
-// model's sampled certificate holds.
+// model's sampled certificate holds, and its field converges from random starts over the demos'
+// box x1.5.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
@@ -67,6 +68,31 @@ Run run_from(const View& model, const Joints& start, const katana::Task& task) {
   return r;
 }
 
+// Converged / all of 256 random starts over the demos' box x1.5 (joint space), integrated
+// independently of the trainer (tests/support/trajectories.hpp).
+bmds::test::Rollouts box_rollouts(const bmds::model::ModelFile& model,
+                                  const std::vector<katana::Demo>& demos) {
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(katana::kJoints, 1e300), hi = -lo;
+  for (const auto& d : demos) {
+    for (const Joints& q : d.q_rad) {
+      const Eigen::Map<const Eigen::VectorXd> x(q.data(), katana::kJoints);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  }
+  bmds::Random<bmds::SplitMix64> rng(7);
+  std::vector<Eigen::VectorXd> starts;
+  for (int i = 0; i < 256; ++i) {
+    Eigen::VectorXd x(katana::kJoints);
+    for (int j = 0; j < katana::kJoints; ++j) {
+      const double half = 0.75 * (hi[j] - lo[j]), centre = 0.5 * (hi[j] + lo[j]);
+      x[j] = rng.uniform(centre - half, centre + half);
+    }
+    starts.push_back(x);
+  }
+  return bmds::test::rollouts(model, starts, 0.01 * (hi - lo).norm(), 0.005, 60.0);
+}
+
 }  // namespace
 
 TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, with a push") {
@@ -89,6 +115,16 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
                  << certificate.b_allowed << ", new " << certificate.b_new);
   CHECK(certificate.holds);
   CHECK(certificate.b_new == 0);
+  // Its field converges from everywhere in the box x1.5. The control: the same Gaussians
+  // without the Lyapunov function end at the band's spurious equilibria from some starts.
+  const auto shipped = box_rollouts(model->result.model, demos);
+  bmds::model::ModelFile without = model->result.model;
+  without.field.lyapunov.resize(0, 0);
+  const auto blended = box_rollouts(without, demos);
+  std::printf("katana box x1.5: %d of %d random starts converge (without V: %d)\n",
+              shipped.converged, shipped.starts, blended.converged);
+  CHECK(shipped.converged == shipped.starts);
+  CHECK(blended.converged < blended.starts);
 
   // Starts: every demo's first sample, then 20 within +-0.05 rad of them (bmds_katana_sim's rule).
   std::vector<Joints> starts;
@@ -130,43 +166,4 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
       "clearance %.4f m (required %.3f), latest settling %.2f s, closest joint limit %.3f rad\n",
       k, starts.size(), worst_error, kToleranceM, worst_clearance, kClearanceM, worst_settle,
       worst_margin);
-}
-
-TEST_CASE("Katana demos: the main job's field converges from random starts over the box x1.5") {
-  // The paper's field (the control) ends at spurious attractors at D's edge from some of them:
-  // the demos leave the target before they turn to it, and A^1 xi outside D pulls back.
-  const katana::Task task;
-  const auto demos = katana::generate_demos(task, 5, 2, 0.01);
-  const std::string csv = katana::demos_to_csv(demos);
-  bmds::trainer::TrainParameters main_job;
-  main_job.smooth_field = true;
-  main_job.lyapunov = true;
-  const auto shipped = test::train_on_csv<katana::kJoints>(csv, "katana_box_demos.csv", main_job);
-  const auto paper = test::train_on_csv<katana::kJoints>(csv, "katana_box_demos.csv");
-
-  Eigen::VectorXd lo = Eigen::VectorXd::Constant(katana::kJoints, 1e300), hi = -lo;
-  for (const auto& d : demos) {
-    for (const Joints& q : d.q_rad) {
-      const Eigen::Map<const Eigen::VectorXd> x(q.data(), katana::kJoints);
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-  }
-  bmds::Random<bmds::SplitMix64> rng(7);
-  std::vector<Eigen::VectorXd> starts;
-  for (int i = 0; i < 256; ++i) {
-    Eigen::VectorXd x(katana::kJoints);
-    for (int j = 0; j < katana::kJoints; ++j) {
-      const double half = 0.75 * (hi[j] - lo[j]), centre = 0.5 * (hi[j] + lo[j]);
-      x[j] = rng.uniform(centre - half, centre + half);
-    }
-    starts.push_back(x);
-  }
-  const double radius = 0.01 * (hi - lo).norm();
-  const auto ours = bmds::test::rollouts(shipped->result.model, starts, radius, 0.005, 60.0);
-  const auto theirs = bmds::test::rollouts(paper->result.model, starts, radius, 0.005, 60.0);
-  std::printf("katana box x1.5: %d of %d random starts converge (paper field: %d)\n",
-              ours.converged, ours.starts, theirs.converged);
-  CHECK(ours.converged == ours.starts);
-  CHECK(theirs.converged < theirs.starts);
 }
