@@ -11,6 +11,7 @@
 #include "bmds/trainer/initial_model.hpp"
 #include "bmds/trainer/train.hpp"
 #include "bmds/trainer/validation.hpp"
+#include "support/lifted_example.hpp"
 
 using namespace bmds::trainer;
 
@@ -18,18 +19,9 @@ namespace {
 
 // The example's 2-D spirals with a third coordinate that falls smoothly to the target's.
 Demonstrations lifted_demos() {
-  Demonstrations demos = make_example_demonstrations(1, 4);
-  for (Demonstration& d : demos) {
-    Eigen::MatrixXd pos(3, d.pos.cols());
-    pos.topRows(2) = d.pos;
-    for (Eigen::Index s = 0; s < d.pos.cols(); ++s) {
-      const double r = d.pos.col(s).norm();
-      pos(2, s) = 0.02 * r * r;  // 0 at the target (the origin)
-    }
-    d.pos = pos;
-    d.vel.resize(0, 0);  // forward differences
-  }
-  return demos;
+  return bmds::test::lifted_example([](const Eigen::Vector2d& xy, double, const Eigen::Vector2d&) {
+    return 0.02 * xy.squaredNorm();  // 0 at the target (the origin)
+  });
 }
 
 }  // namespace

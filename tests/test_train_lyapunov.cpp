@@ -9,6 +9,7 @@
 #include "bmds/trainer/lyapunov.hpp"
 #include "bmds/trainer/train.hpp"
 #include "bmds/trainer/training_data.hpp"
+#include "support/lifted_example.hpp"
 
 using namespace bmds::trainer;
 
@@ -17,19 +18,10 @@ namespace {
 // The example's spirals with a third coordinate that first rises, then falls to the target:
 // along it the demos climb |xi|^2 for a while.
 Demonstrations climbing_demos() {
-  Demonstrations demos = make_example_demonstrations(1, 4);
-  for (Demonstration& d : demos) {
-    Eigen::MatrixXd pos(3, d.pos.cols());
-    pos.topRows(2) = d.pos;
-    const double n = static_cast<double>(d.pos.cols() - 1);
-    for (Eigen::Index s = 0; s < d.pos.cols(); ++s) {
-      const double u = static_cast<double>(s) / n;  // 0 at the start, 1 at the target
-      pos(2, s) = 3.0 * u * (1.0 - u) * d.pos.col(0).norm();
-    }
-    d.pos = pos;
-    d.vel.resize(0, 0);  // forward differences
-  }
-  return demos;
+  return bmds::test::lifted_example(
+      [](const Eigen::Vector2d&, double u, const Eigen::Vector2d& start) {
+        return 3.0 * u * (1.0 - u) * start.norm();
+      });
 }
 
 }  // namespace
