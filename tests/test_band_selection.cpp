@@ -19,7 +19,6 @@ struct Setup {
   PreprocessedDemos pre;
   AlignedDemos aligned;
   Setup() {
-    params.smooth_field = true;
     pre = preprocess(demos, params);
     aligned = align(pre, params.num_samples);
   }

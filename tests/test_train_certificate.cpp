@@ -43,7 +43,8 @@ TEST_CASE("in 3-D the trained model's certificate holds on fresh points") {
 
 TEST_CASE("a model with one Gaussian's dynamics reversed fails the certificate") {
   TrainParameters p = TrainParameters{};
-  p.b_core = p.alpha;  // the d > 2 defaults train() resolves
+  p.smooth_field = false;  // the paper's field: (b) read in Eq. 10's regions
+  p.b_core = p.alpha;      // the d > 2 defaults train() resolves
   p.context_keys = false;
   const Demonstrations demos = lifted_demos();
   const PreprocessedDemos pre = preprocess(demos, p);
@@ -81,9 +82,8 @@ TEST_CASE("smooth field (b): the blend's reading or every contributing subregion
   // The bundled example's initial model under the smooth field: its G^1 carries a large B^1
   // (it cancels the whole blend at the target), so Omega^1's pair fails its own (b) near the
   // target where the blend passes Omega^1's. Either reading holding is what (b) asks.
-  TrainParameters p;
-  p.smooth_field = true;
-  p.b_core = 1.0;  // the d <= 2 default that train() resolves
+  TrainParameters p;  // the default field: smooth
+  p.b_core = 1.0;     // the d <= 2 default that train() resolves
   const Demonstrations demos = make_example_demonstrations(1);
   const PreprocessedDemos pre = preprocess(demos, p);
   const AlignedDemos aligned = align(pre, p.num_samples);

@@ -24,8 +24,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The paper's field: the tests below read Eq. 10's regions and its fallback outside D.
+TrainParameters paper_field() {
+  TrainParameters p;
+  p.smooth_field = false;
+  return p;
+}
+
 const TrainingResult& trained_example() {
-  static const TrainingResult result = train(make_example_demonstrations(1), TrainParameters{});
+  static const TrainingResult result = train(make_example_demonstrations(1), paper_field());
   return result;
 }
 
@@ -208,7 +215,7 @@ TEST_CASE("demonstrations of opposite patterns are refused with the groups named
 }
 
 TEST_CASE("(b) skips only D's rim, and --b-core = alpha requires it everywhere in D") {
-  TrainParameters p;
+  TrainParameters p = paper_field();
   p.restarts = 1;
   const nlohmann::json with_rim =
       train(make_example_demonstrations(1), p).model.report["validation"];
@@ -224,17 +231,18 @@ TEST_CASE("(b) skips only D's rim, and --b-core = alpha requires it everywhere i
   CHECK_THROWS_WITH(train(make_example_demonstrations(1), p), Catch::Contains("--b-core"));
 }
 
-TEST_CASE("the bundled example trains with the smooth field, its initial model as built") {
+TEST_CASE(
+    "the bundled example trains with the default (smooth) field, its initial model as built") {
   // Under the smooth field with a symmetric plane blend, half of G^2's share drives Omega^1's
   // pair on Phi^2, whose large B^1 (it cancels the whole blend at the target) points back
   // across the plane: (c) failed at 6 plane points and the initial model was refused.
   TrainParameters p;
-  p.smooth_field = true;
   p.repair = false;  // the initial model as built must pass
   const TrainingResult result = train(make_example_demonstrations(1), p);
   const nlohmann::json& r = result.model.report;
   INFO(r.dump(1));
-  CHECK(result.model.field.smooth);
+  CHECK(result.model.field.smooth);                // the default
+  CHECK(result.model.field.lyapunov.size() == 0);  // off by default in 2-D
   CHECK(r["K"].get<int>() < r["K_initial"].get<int>());
   CHECK(r["validation"]["a"].get<bool>());
   CHECK(r["validation"]["b"]["failed"].get<long>() == 0);

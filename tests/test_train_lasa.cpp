@@ -1,11 +1,12 @@
-// BM on every LASA shape found in ../shared/lasa (or $BMDS_LASA_DIR): training ends with every
-// condition satisfied and e_bar <= e_max, and trajectories from the demo starts and from a
-// 16 x 16 grid over the demos' box enlarged by 50% converge (integrated here, independently of
-// the trainer's own check). Multi_Models shapes are refused with their pattern groups, and each
-// group trains. GShape with demos 1-4, whose initial model fails (c), trains after the repair
-// of the initial model and is refused without it. CShape's first validation refutes the
-// certificate at one point, which a validation round repairs. Skipped where the dataset is
-// absent (failed under CI: tests/support/lasa.hpp).
+// BM at its defaults (the smooth field) on every LASA shape found in ../shared/lasa (or
+// $BMDS_LASA_DIR): training ends with every condition satisfied and e_bar <= e_max, and
+// trajectories from the demo starts and from a 16 x 16 grid over the demos' box enlarged by 50%
+// converge (integrated here, independently of the trainer's own check). Multi_Models shapes are
+// refused with their pattern groups, and each group trains. Under the paper's field: GShape with
+// demos 1-4, whose initial model fails (c), trains after the repair of the initial model and is
+// refused without it; CShape's first validation refutes the certificate at one point, which a
+// validation round repairs. Skipped where the dataset is absent (failed under CI:
+// tests/support/lasa.hpp).
 #include <catch2/catch.hpp>
 
 #include "bmds/trainer/load_demonstrations.hpp"
@@ -24,8 +25,16 @@ bool load_shape(const std::string& shape, Demonstrations& demos) {
   return true;
 }
 
-TrainingReport check_trains_and_converges(const Demonstrations& demos) {
-  const TrainingResult result = train(demos, TrainParameters{});
+// The paper's field (Eq. 10), where a test is about its regions or its checks.
+TrainParameters paper_field() {
+  TrainParameters p;
+  p.smooth_field = false;
+  return p;
+}
+
+TrainingReport check_trains_and_converges(const Demonstrations& demos,
+                                          const TrainParameters& params = TrainParameters{}) {
+  const TrainingResult result = train(demos, params);
   const nlohmann::json& r = result.model.report;
   INFO("report: K = " << r["K"] << ", e_bar = " << r["e_bar"] << ", validation "
                       << r["validation"].dump());
@@ -104,10 +113,10 @@ TEST_CASE(
   Demonstrations demos;
   if (!load_shape("GShape", demos)) return;
   const Demonstrations first4(demos.begin(), demos.begin() + 4);  // the train/test protocol
-  TrainParameters paper;
+  TrainParameters paper = paper_field();
   paper.repair = false;
   CHECK_THROWS_WITH(train(first4, paper), Catch::Contains("plane points fail (c)"));
-  const TrainingReport report = check_trains_and_converges(first4);
+  const TrainingReport report = check_trains_and_converges(first4, paper_field());
   CHECK(report.repair.rounds > 0);
   CHECK(report.repair.c.failed > 0);
   CHECK(report.initial_checks.c.failed == 0);
@@ -117,13 +126,13 @@ TEST_CASE("LASA CShape: the certificate the validation refutes is repaired by a 
           "[lasa]") {
   Demonstrations demos;
   if (!load_shape("CShape", demos)) return;
-  TrainParameters as_is;
+  TrainParameters as_is = paper_field();
   as_is.validation_rounds = 0;  // the control: the model as the restarts left it
   const TrainingResult refuted = train(demos, as_is);
   CHECK_FALSE(refuted.report.certificate.holds);
   CHECK(refuted.report.certificate.b_new > 0);
   CHECK_THAT(refuted.report.certificate.reason, Catch::Contains("(b) fails at"));
-  const TrainingReport repaired = check_trains_and_converges(demos);
+  const TrainingReport repaired = check_trains_and_converges(demos, paper_field());
   CHECK(repaired.validation.round == 1);
   CHECK(repaired.certificate.holds);
   CHECK(repaired.validation.seed != refuted.report.validation.seed);  // judged on fresh points
@@ -152,9 +161,7 @@ TEST_CASE("LASA BendedLine demos 1-4, smooth field: a band that holds a limit cy
     }
     train4.push_back(s);
   }
-  TrainParameters p;
-  p.smooth_field = true;
-  const TrainingResult result = train(train4, p);
+  const TrainingResult result = train(train4, TrainParameters{});  // the default field: smooth
   const nlohmann::json& band = result.model.report["band_selection"];
   INFO(band.dump(1));
   double refused = 0.0;

@@ -25,7 +25,7 @@ struct BenchmarkArgs {
   bool no_plots = false;
   unsigned long seed = 1;
   int default_k = 8;
-  bool smooth_field = false;
+  bool paper_field = false;
 };
 
 // The run's options as a command line, for the report's header (no paths: they are the
@@ -39,7 +39,7 @@ std::string command_line(const BenchmarkArgs& args) {
   out += " --methods";
   for (const auto& m : args.methods) out += " " + m;
   out += " --default-k " + std::to_string(args.default_k) + " --seed " + std::to_string(args.seed);
-  if (args.smooth_field) out += " --smooth-field";
+  if (args.paper_field) out += " --paper-field";
   if (args.no_plots) out += " --no-plots";
   return out;
 }
@@ -57,7 +57,7 @@ int run_benchmark(const BenchmarkArgs& args) {
   o.methods = args.methods;
   trainer::TrainParameters bm_params;  // the defaults of docs/interpretation.md
   bm_params.seed = args.seed;
-  bm_params.smooth_field = args.smooth_field;
+  bm_params.smooth_field = !args.paper_field;
   o.bm_trainer = evaluation::make_bm_trainer(bm_params);
   o.default_k = args.default_k;
   o.plots = !args.no_plots;
@@ -96,9 +96,8 @@ void add_benchmark_command(CLI::App& app, Commands& commands) {
   cmd->add_option("--default-k", args->default_k, "GMR-EM's K when BM is not run or fails")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  cmd->add_flag(
-      "--smooth-field", args->smooth_field,
-      "train BM with the smooth field (bmds train --smooth-field) instead of the paper's");
+  cmd->add_flag("--paper-field", args->paper_field,
+                "train BM with the paper's field (bmds train --paper-field), as in Table I");
   cmd->add_flag("--no-plots", args->no_plots, "skip the gnuplot figures");
   cmd->add_option("--seed", args->seed, "seed of EM, LWPR shuffling, perturbed starts")
       ->capture_default_str();

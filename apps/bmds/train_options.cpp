@@ -64,9 +64,9 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
   cmd.add_flag("--no-repair", options.no_repair,
                "Refuse an initial model that fails a stability condition, as in the paper "
                "(default: raise the regularization of the Gaussians involved, step by step)");
-  cmd.add_flag("--smooth-field", p.smooth_field,
-               "A continuous, speed-capped field (pair and plane blends, a band below D's "
-               "edge) instead of the paper's (Eq. 10: hard subregions, A^1 xi outside D)");
+  cmd.add_flag("--paper-field", options.paper_field,
+               "The paper's field (Eq. 10: hard subregions, A^1 xi outside D) instead of the "
+               "continuous, speed-capped one (pair and plane blends, a band below D's edge)");
   cmd.add_option("--plane-softness", p.plane_softness,
                  "Smooth field: each plane's blend rises from the plane over 2 x this many stds "
                  "along its normal (downstream only)")
@@ -78,10 +78,14 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
       cmd.add_option("--band-width", options.band_width,
                      "Smooth field: fixed width of the band below D's edge, in log p (default: "
                      "chosen among --band-widths by leave-one-demo-out error and the certificate)");
-  cmd.add_flag("--lyapunov", p.lyapunov,
-               "Smooth field: make f descend a quadratic Lyapunov function learned from the "
-               "demos, everywhere (no trajectory can stop or cycle; f changes where the demos "
-               "climb it)");
+  auto* lyapunov =
+      cmd.add_flag("--lyapunov", options.lyapunov,
+                   "Smooth field: make f descend a quadratic Lyapunov function learned from the "
+                   "demos, everywhere (no trajectory can stop or cycle; f changes where the "
+                   "demos climb it; default in d > 2)");
+  cmd.add_flag("--no-lyapunov", options.no_lyapunov,
+               "Smooth field: no Lyapunov function (default in d <= 2)")
+      ->excludes(lyapunov);
   cmd.add_option("--descent-rate", p.descent_rate,
                  "With --lyapunov: the least speed along -grad V, x the demos' peak speed")
       ->capture_default_str();
@@ -102,6 +106,8 @@ void resolve_train_options(TrainOptions& options) {
   if (options.b_core_given->count() > 0) options.params.b_core = options.b_core;
   if (options.retry_changed || options.never_retry)
     options.params.context_keys = options.retry_changed;
+  options.params.smooth_field = !options.paper_field;
+  if (options.lyapunov || options.no_lyapunov) options.params.lyapunov = options.lyapunov;
   if (options.band_width_given->count() > 0) {
     options.params.band_width = options.band_width;
     options.params.band_widths.clear();

@@ -24,6 +24,9 @@ struct TrainOptions {
   bool retry_changed = false;
   bool never_retry = false;
   bool no_repair = false;
+  bool paper_field = false;
+  bool lyapunov = false;
+  bool no_lyapunov = false;
   double band_width = 0.0;
   const CLI::Option* band_width_given = nullptr;
   std::vector<int> demos;  ///< 1-based selection over all loaded demos; empty = all

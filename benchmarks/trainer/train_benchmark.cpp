@@ -3,7 +3,7 @@
 // includes waiting for a core), merge attempts, validation counts, convergence.
 //
 //   bmds_train_benchmark [LASA_MAT_DIR] [--restarts R] [--samples T] [--seed S] [--b-core C]
-//                        [--no-retry-changed] [--only Shape1,Shape2]
+//                        [--no-retry-changed] [--paper-field] [--only Shape1,Shape2]
 //
 // The folder (the mat/ folder or its parent) defaults to $BMDS_LASA_DIR. Shapes that hold
 // several patterns (Multi_Models_*) are reported as refused.
@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
       params.num_samples = std::atoi(argv[++i]);
     } else if (arg == "--seed" && i + 1 < argc) {
       params.seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (arg == "--paper-field") {
+      params.smooth_field = false;
     } else if (arg == "--no-retry-changed") {
       params.context_keys = false;
     } else if (arg == "--retry-changed") {

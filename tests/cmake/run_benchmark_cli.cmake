@@ -102,6 +102,13 @@ foreach(line IN LISTS lines)
       check_number("${row}" max_speed "${max_speed}" 0.01 1000000)
       check_number("${row}" max_jump "${max_jump}" 0 1000000)
     endif()
+    # BM's default field: speed capped at 1.2 x the demos' peak, continuous, converging from
+    # every start (the paper's field exceeds the first two: test_smooth_field's controls).
+    if(method STREQUAL "BM")
+      check_number("${row}" max_speed "${max_speed}" 0.01 1.2001)
+      check_number("${row}" max_jump "${max_jump}" 0 0.1)
+      check_number("${row}" verified_wide "${verified_wide}" 1 1)
+    endif()
   endif()
 endforeach()
 foreach(protocol paper train/test)

@@ -1,6 +1,6 @@
 // The Katana obstacle scenario of the main job (scripts/run-main), asserted: a BM model trained
-// on the generated demonstrations (count 5, seed 2, `bmds train --smooth-field --lyapunov`, as
-// the main job trains it) drives the six
+// on the generated demonstrations (count 5, seed 2, `bmds train` at its defaults: the smooth
+// field with a Lyapunov function in 6-D, as the main job trains it) drives the six
 // simulated servos over the virtual CAN bus from every demo start and from 20 random starts near
 // them, with a push mid-motion (elbow +0.1 rad at 2 s). Every run must end with the tool within
 // 1 cm of the target, keep the arm's links 2 cm from the box, command nothing outside the
@@ -100,11 +100,8 @@ TEST_CASE("Katana obstacle task: the trained model closed loop over the bus, wit
   const std::uint64_t demo_seed = 2, start_seed = 1001;
   INFO("demo seed " << demo_seed << ", random-start seed " << start_seed);
   const auto demos = katana::generate_demos(task, 5, demo_seed, 0.01);
-  bmds::trainer::TrainParameters params;  // the main job's
-  params.smooth_field = true;
-  params.lyapunov = true;
-  const auto model = test::train_on_csv<katana::kJoints>(katana::demos_to_csv(demos),
-                                                         "katana_scenario_demos.csv", params);
+  const auto model =
+      test::train_on_csv<katana::kJoints>(katana::demos_to_csv(demos), "katana_scenario_demos.csv");
   const int k = model->view.num_gaussians;
   INFO("trained K = " << k);
   REQUIRE(k >= 2);

@@ -88,7 +88,7 @@ model::FieldSpec field_spec(const TrainParameters& params, const PreprocessedDem
     field.plane_softness = params.plane_softness;
     field.speed_cap = params.speed_cap * demos.v_max;
   }
-  if (field.smooth && params.lyapunov) {
+  if (field.smooth && params.lyapunov.value_or(false)) {
     field.lyapunov = learn_lyapunov(demos);
     field.descent_rate = params.descent_rate * demos.v_max;
     field.descent_radius = params.descent_radius * demos.diag;

@@ -74,8 +74,9 @@ void check_parameters(const TrainParameters& p) {
   real("--band-width", p.band_width, 0.0, 100.0);
   real("--descent-rate", p.descent_rate, 0.0, 10.0, true);
   real("--descent-radius", p.descent_radius, 0.0, 10.0, true);
-  if (p.lyapunov && !p.smooth_field)
-    throw model::InputError("options", 0, "--lyapunov", "needs --smooth-field as well");
+  if (p.lyapunov.value_or(false) && !p.smooth_field)
+    throw model::InputError("options", 0, "--lyapunov",
+                            "needs the smooth field (not --paper-field)");
   if (p.band_widths.size() > 16)
     refuse("--band-widths", "0..16 candidates", static_cast<double>(p.band_widths.size()));
   for (const double w : p.band_widths) real("--band-widths", w, 0.0, 100.0);

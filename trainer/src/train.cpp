@@ -26,6 +26,7 @@ TrainParameters resolve_parameters(const Demonstrations& demos, const TrainParam
   const bool planar = demos.empty() || demos.front().pos.rows() <= 2;
   if (!params.b_core) params.b_core = planar ? 1.0 : params.alpha;
   if (!params.context_keys) params.context_keys = planar;
+  if (!params.lyapunov) params.lyapunov = params.smooth_field && !planar;
   check_parameters(params);
   return params;
 }

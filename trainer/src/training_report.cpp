@@ -135,6 +135,9 @@ json parameters_json(const TrainingReport& r) {
           {"smooth_field", p.smooth_field},
           {"plane_softness", p.plane_softness},
           {"speed_cap", p.speed_cap},
+          {"lyapunov", p.lyapunov.value_or(false)},
+          {"descent_rate", p.descent_rate},
+          {"descent_radius", p.descent_radius},
           {"band_width", p.band_width},
           {"band_widths", p.band_widths}};
 }

@@ -37,7 +37,7 @@ struct TrainParameters {
   int validation_points = 50000;
   /// Times a refuted certificate is repaired: the validation's new (b) failures join the check
   /// sets, training runs again and is validated on fresh points (0: the model is written as is).
-  int validation_rounds = 2;
+  int validation_rounds = 3;
   /// (b) is required where p >= b_core x min p over the training points (>= alpha; = alpha:
   /// everywhere in D). The rim alpha <= p / min p < b_core lies beyond every training point.
   /// Default: 1 in d <= 2 (the mesh), alpha in d > 2 (docs/interpretation.md says why).
@@ -50,14 +50,16 @@ struct TrainParameters {
   bool repair = true;          ///< off: such a model is refused, as in the paper
   int repair_rounds = 8;       ///< rounds of raising the regularization of the Gaussians involved
   double repair_factor = 1.5;  ///< per round, on their rho_x
-  // The field. Default: the paper's Eq. 10. `smooth_field` (EXTENSION, docs/interpretation.md):
-  // Eq. 10's pieces blended continuously, a band instead of a wall at D's edge, the speed capped.
-  bool smooth_field = false;
+  // The field. Default (EXTENSION, docs/interpretation.md): Eq. 10's pieces blended
+  // continuously, a band instead of a wall at D's edge, the speed capped. false: the paper's
+  // Eq. 10 (hard subregions, A^1 xi outside D), which Table I is reproduced with.
+  bool smooth_field = true;
   double plane_softness = 1.0;  ///< plane blends rise over 2 x this many stds past Phi^k
   double speed_cap = 1.2;       ///< |f| <= this x the demos' peak speed; 0: no cap
   /// Smooth field: f is made to descend V = xi^T P xi everywhere, P learned from the demos
   /// (trainer/lyapunov.hpp): a Lyapunov function, so no trajectory can stop or cycle.
-  bool lyapunov = false;
+  /// Default: on in d > 2 with the smooth field, off in d <= 2 (docs/interpretation.md says why).
+  std::optional<bool> lyapunov;
   double descent_rate = 0.05;    ///< the least descent speed, x the demos' peak speed
   double descent_radius = 0.02;  ///< within sqrt(V) < this x L, the least speed ramps to 0
   double band_width = 2.0;       ///< w while merging (in D the field does not depend on it)
