@@ -297,6 +297,29 @@ TEST_CASE("every numeric option of train and verify is checked: a bad value is e
                   {"--check-samples"});
 }
 
+TEST_CASE("the field: smooth by default, the paper's with --paper-field, contradictions refused") {
+  TempDir dir;
+  const std::string csv = dir.file("ex.csv"), out = dir.file("m.json");
+  REQUIRE(run_bmds({"example", "-o", csv}).exit_code == 0);
+  const auto form = [&](std::vector<std::string> options) {
+    options.insert(options.begin(), {"train", csv, "-q", "--restarts", "1", "-o", out});
+    const ProgramResult r = run_bmds(options);
+    INFO("stderr: " << r.err.substr(0, 2000));
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json field = nlohmann::json::parse(bmds::test::slurp(out))["field"];
+    return field["form"].get<std::string>() + (field.contains("lyapunov") ? "+lyapunov" : "");
+  };
+  CHECK(form({}) == "smooth");  // 2-D: no Lyapunov function by default
+  CHECK(form({"--paper-field"}) == "paper");
+  CHECK(form({"--lyapunov"}) == "smooth+lyapunov");
+  fs::remove(out);
+  require_refusal(run_bmds({"train", csv, "-q", "-o", out, "--paper-field", "--lyapunov"}),
+                  {"--lyapunov", "--paper-field"});
+  require_refusal(run_bmds({"train", csv, "-q", "-o", out, "--lyapunov", "--no-lyapunov"}),
+                  {"--lyapunov", "--no-lyapunov"});
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("a value that breaks the arithmetic is refused where it is, file, line and field") {
   TempDir dir;
   const std::string csv = dir.write("outlier.csv", csv_demo(40, "\n", "1e308"));
