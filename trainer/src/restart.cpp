@@ -124,12 +124,17 @@ std::vector<int> Restart::ranges(const Mixture& model) {
 }
 
 // Undoes the merges after the last acceptable state, forbids the one that broke it, and adds
-// the acceptance set's (b) violations to the check set, so that later merges are checked there
-// too (else the same kind of merge fails again at the end).
+// the acceptance set's (b) violations to the check set, and for the smooth field its (c)
+// violations to the plane points, so that later merges are checked there too (else the same
+// kind of merge fails again at the end).
 void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartOutcome& run) {
   const Eigen::MatrixXd missed = run.convergence.all()
                                      ? checks_.acceptance.failing_points(history.back().model)
                                      : Eigen::MatrixXd(demos_.dim, 0);
+  const bool smooth = initial_.model.packed.field.smooth;
+  const std::vector<Eigen::VectorXd> missed_on_planes =
+      smooth ? checks_.acceptance.failing_plane_points(history.back().model)
+             : std::vector<Eigen::VectorXd>{};
   // Binary search: later states build on earlier ones. acceptable()'s verdict, with the
   // cheaper acceptance set first.
   size_t good = 0, bad = history.size() - 1;
@@ -147,6 +152,7 @@ void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartO
     ++run.merges.backtracked;
   }
   if (missed.cols() > 0) checks_.add_check_points(missed, initial_.model);
+  checks_.check.add_plane_points(missed_on_planes);
   history.back().mesh = full_mesh(history.back().model);
 }
 

@@ -193,13 +193,28 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   result.b.failed += kept_failures;
   if (out) out->failed_count = result.b.failed;
 
-  // (c) on the hyperplanes: points drawn from N(mu_x^k, Sxx^k), projected onto Phi^k; seeded by
-  // the Gaussian's sample range so that an unchanged Gaussian is checked on the same points.
+  check_planes(model, planes, stop_at_failure, result);
+  return result;
+}
+
+// (c) on the hyperplanes: points drawn from N(mu_x^k, Sxx^k), projected onto Phi^k; seeded by
+// the Gaussian's sample range so that an unchanged Gaussian is checked on the same points. Then
+// the added plane points, projected onto every plane: a merge anywhere moves delta, and with it
+// the part of a plane far from the merge where (c) applies.
+void StabilityChecker::check_planes(const Mixture& model, const std::vector<int>& planes,
+                                    bool stop_at_failure, StabilityResult& result) const {
+  const int d = model.view().dim;
+  const int num_k = model.size();
   std::vector<int> ks = planes;
   if (ks.empty()) {
     ks.resize(static_cast<size_t>(num_k - 1));
     std::iota(ks.begin(), ks.end(), 1);
   }
+  const auto on_plane = [&](int k, Eigen::VectorXd z) -> Eigen::VectorXd {
+    const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
+    z -= g.v.dot(z) * g.v;
+    return g.mu.head(d) + z;
+  };
   for (int k : ks) {
     if (k < 1 || k >= num_k) continue;
     const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
@@ -209,34 +224,57 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
     for (int n = 0; n < params_.plane_points; ++n) {
       Eigen::VectorXd u(d);
       for (int i = 0; i < d; ++i) u[i] = 1.5 * rng.normal();
-      Eigen::VectorXd z = lower * u;
-      z -= g.v.dot(z) * g.v;
-      const Eigen::VectorXd x = g.mu.head(d) + z;
-      for (int j = 0; j < num_k; ++j)
-        log_n[static_cast<size_t>(j)] = log_density(view, j, x.data());
-      const int nearest = nearest_gaussian(log_n.data(), num_k);
-      if (nearest != k || !in_domain(view, log_n.data(), nearest)) continue;  // not active here
-      Eigen::VectorXd f(d), f_other(d);
-      const long failed_before = result.c.failed;
-      // kSmooth too: on Phi^k G^k drives only the pair before it (the one-sided plane blend).
-      const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
-      region_velocity(view, before, x.data(), log_n.data(), f.data());
-      region_velocity(view, past, x.data(), log_n.data(), f_other.data());
-      tally(result.c, g.v.dot(f), f.norm());
-      tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
-      if (result.c.failed > failed_before &&
-          (result.c_failed_planes.empty() || result.c_failed_planes.back() != k)) {
-        result.c_failed_planes.push_back(k);
-      }
-      if (result.c.failed > failed_before && result.first_failure.empty()) {
-        std::ostringstream os;
-        os << "(c): on Phi^" << k + 1 << " at xi = (" << x.transpose() << "), v.f = " << g.v.dot(f);
-        result.first_failure = os.str();
-        if (stop_at_failure) return result;
-      }
+      if (check_plane_point(model, k, on_plane(k, lower * u), result) && stop_at_failure) return;
     }
   }
-  return result;
+  for (int k = 1; k < num_k && !plane_added_.empty(); ++k) {
+    const Eigen::VectorXd mu = model.gaussians[static_cast<size_t>(k)].mu.head(d);
+    for (const Eigen::VectorXd& x : plane_added_) {
+      if (check_plane_point(model, k, on_plane(k, x - mu), result) && stop_at_failure) return;
+    }
+  }
+}
+
+// (c) at x on Phi^k where G^k is the nearest Gaussian and x is in D (elsewhere it does not
+// apply). Returns whether it failed there and is the result's first failure (a check that stops
+// at failures stops there).
+bool StabilityChecker::check_plane_point(const Mixture& model, int k, const Eigen::VectorXd& x,
+                                         StabilityResult& result) const {
+  const model::PackedView view = model.view();
+  const int d = view.dim;
+  const int num_k = model.size();
+  const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
+  std::vector<double> log_n(static_cast<size_t>(num_k));
+  for (int j = 0; j < num_k; ++j) log_n[static_cast<size_t>(j)] = log_density(view, j, x.data());
+  const int nearest = nearest_gaussian(log_n.data(), num_k);
+  if (nearest != k || !in_domain(view, log_n.data(), nearest)) return false;  // not active here
+  Eigen::VectorXd f(d), f_other(d);
+  const long failed_before = result.c.failed;
+  // kSmooth too: on Phi^k G^k drives only the pair before it (the one-sided plane blend).
+  const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
+  region_velocity(view, before, x.data(), log_n.data(), f.data());
+  region_velocity(view, past, x.data(), log_n.data(), f_other.data());
+  tally(result.c, g.v.dot(f), f.norm());
+  tally(result.c_other_side, g.v.dot(f_other), f_other.norm());
+  if (result.c.failed == failed_before) return false;
+  if (result.c_failed_planes.empty() || result.c_failed_planes.back() != k)
+    result.c_failed_planes.push_back(k);
+  result.c_failures.push_back(x);
+  if (!result.first_failure.empty()) return false;
+  std::ostringstream os;
+  os << "(c): on Phi^" << k + 1 << " at xi = (" << x.transpose() << "), v.f = " << g.v.dot(f);
+  result.first_failure = os.str();
+  return true;
+}
+
+void StabilityChecker::add_plane_points(const std::vector<Eigen::VectorXd>& points) {
+  plane_added_.insert(plane_added_.end(), points.begin(), points.end());
+}
+
+std::vector<Eigen::VectorXd> StabilityChecker::failing_plane_points(const Mixture& model) const {
+  StabilityResult result;
+  check_planes(model, {}, false, result);
+  return result.c_failures;
 }
 
 void StabilityChecker::add_points(const Eigen::MatrixXd& points) {

@@ -33,8 +33,9 @@ struct StabilityResult {
   bool e_holds = false;         ///< (e) sym(A^1) negative definite
   double a1_max_sym_eig = 0.0;  ///< largest eigenvalue of sym(A^1)
   std::string first_failure;    ///< the first violation found, for messages
-  /// The planes where (c) failed, by their Gaussian (0-based).
+  /// The planes where (c) failed, by their Gaussian (0-based), and the points.
   std::vector<int> c_failed_planes;
+  std::vector<Eigen::VectorXd> c_failures;
 
   /// Everything but (d) holds, allowing `b_budget` (b) failures (those of the initial model).
   bool core_passed(long b_budget = 0) const {
@@ -80,6 +81,14 @@ class StabilityChecker {
   /// this set missed, so later merges are checked there too. Verdicts computed before are stale.
   void add_points(const Eigen::MatrixXd& points);
 
+  /// Adds plane points (target-centred): where a denser set found a (c) violation that this
+  /// set missed. Every plane is then also checked at each of them, projected onto it.
+  void add_plane_points(const std::vector<Eigen::VectorXd>& points);
+  long added_plane_points() const { return static_cast<long>(plane_added_.size()); }
+
+  /// The points of every plane where `model` violates (c).
+  std::vector<Eigen::VectorXd> failing_plane_points(const Mixture& model) const;
+
   /// The check points where `model` violates (b).
   Eigen::MatrixXd failing_points(const Mixture& model);
 
@@ -119,7 +128,13 @@ class StabilityChecker {
                   BandVerdicts* stalled = nullptr) const;
 
  private:
+  void check_planes(const Mixture& model, const std::vector<int>& planes, bool stop_at_failure,
+                    StabilityResult& result) const;
+  bool check_plane_point(const Mixture& model, int k, const Eigen::VectorXd& x,
+                         StabilityResult& result) const;
+
   CheckSet set_;
+  std::vector<Eigen::VectorXd> plane_added_;
   DensityTable table_;
   const TrainParameters& params_;
   double diag_;
