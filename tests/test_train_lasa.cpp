@@ -77,7 +77,6 @@ BMDS_LASA_SHAPE(Angle)
 BMDS_LASA_SHAPE(BendedLine)
 BMDS_LASA_SHAPE(CShape)
 BMDS_LASA_SHAPE(DoubleBendedLine)
-BMDS_LASA_SHAPE(GShape)
 BMDS_LASA_SHAPE(heee)
 BMDS_LASA_SHAPE(JShape)
 BMDS_LASA_SHAPE(JShape_2)
@@ -94,6 +93,19 @@ BMDS_LASA_SHAPE(Spoon)
 BMDS_LASA_SHAPE(Sshape)
 BMDS_LASA_SHAPE(Worm)
 BMDS_LASA_SHAPE(Zshape)
+
+TEST_CASE("LASA GShape: BM trains, every condition holds, trajectories converge", "[lasa]") {
+  Demonstrations demos;
+  if (!load_shape("GShape", demos)) return;
+  const TrainingReport report = check_trains_and_converges(demos);
+  // Its acceptance set finds (c) failing on Phi^K near the demos' start, where the merges'
+  // planes do not look: those points join the merges' plane points (170 of 190 merges were
+  // undone without them, K 28).
+  CHECK(report.check_set.plane_points_added > 0);
+  CHECK(report.K <= 22);
+  // The control: the paper's field keeps its check as it was, and adds none.
+  CHECK(train(demos, paper_field()).report.check_set.plane_points_added == 0);
+}
 
 TEST_CASE("LASA Multi_Models: refused with their pattern groups, and each group trains", "[lasa]") {
   for (const char* shape : {"Multi_Models_1", "Multi_Models_2"}) {

@@ -121,7 +121,8 @@ void fill_report(const PreprocessedDemos& pre, const InitialModel& initial,
                  TrainingReport& report) {
   report.e_max = initial.e_max;
   const CheckSet& set = checks.check.check_set();
-  report.check_set = {set.kind, set.points.cols() - set.added, set.added, set.seed};
+  report.check_set = {set.kind, set.points.cols() - set.added, set.added, set.seed,
+                      checks.check.added_plane_points()};
   report.K = final_model.size();
   report.K_initial = initial.model.size();
   report.e_bar = best.error.mean_sqrt;

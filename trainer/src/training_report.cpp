@@ -121,6 +121,7 @@ json parameters_json(const TrainingReport& r) {
           {"check_set", r.check_set.kind},
           {"check_points", r.check_set.points},
           {"check_points_added", r.check_set.added},
+          {"plane_points_added", r.check_set.plane_points_added},
           {"check_seed", r.check_set.seed},
           {"plane_points", p.plane_points},
           {"edge_points", p.edge_points},

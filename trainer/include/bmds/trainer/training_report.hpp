@@ -82,6 +82,7 @@ struct CheckSetReport {
   long points = 0;  ///< drawn from the initial model
   long added = 0;   ///< added where the acceptance set or a validation found (b) violations
   std::uint64_t seed = 0;
+  long plane_points_added = 0;  ///< smooth field: where the acceptance set found (c) violations
 };
 
 /// A Gaussian of the initial model whose Sxx regularization the repair raised.
