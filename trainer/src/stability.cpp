@@ -205,6 +205,7 @@ void StabilityChecker::check_planes(const Mixture& model, const std::vector<int>
                                     bool stop_at_failure, StabilityResult& result) const {
   const int d = model.view().dim;
   const int num_k = model.size();
+  std::vector<double> log_n(static_cast<size_t>(num_k));
   std::vector<int> ks = planes;
   if (ks.empty()) {
     ks.resize(static_cast<size_t>(num_k - 1));
@@ -224,27 +225,29 @@ void StabilityChecker::check_planes(const Mixture& model, const std::vector<int>
     for (int n = 0; n < params_.plane_points; ++n) {
       Eigen::VectorXd u(d);
       for (int i = 0; i < d; ++i) u[i] = 1.5 * rng.normal();
-      if (check_plane_point(model, k, on_plane(k, lower * u), result) && stop_at_failure) return;
+      if (check_plane_point(model, k, on_plane(k, lower * u), log_n, result) && stop_at_failure)
+        return;
     }
   }
   for (int k = 1; k < num_k && !plane_added_.empty(); ++k) {
     const Eigen::VectorXd mu = model.gaussians[static_cast<size_t>(k)].mu.head(d);
     for (const Eigen::VectorXd& x : plane_added_) {
-      if (check_plane_point(model, k, on_plane(k, x - mu), result) && stop_at_failure) return;
+      if (check_plane_point(model, k, on_plane(k, x - mu), log_n, result) && stop_at_failure)
+        return;
     }
   }
 }
 
 // (c) at x on Phi^k where G^k is the nearest Gaussian and x is in D (elsewhere it does not
-// apply). Returns whether it failed there and is the result's first failure (a check that stops
-// at failures stops there).
+// apply); `log_n` is scratch for the K log densities. Returns whether it failed there and is the
+// result's first failure (a check that stops at failures stops there).
 bool StabilityChecker::check_plane_point(const Mixture& model, int k, const Eigen::VectorXd& x,
+                                         std::vector<double>& log_n,
                                          StabilityResult& result) const {
   const model::PackedView view = model.view();
   const int d = view.dim;
   const int num_k = model.size();
   const model::GaussianRecord& g = model.gaussians[static_cast<size_t>(k)];
-  std::vector<double> log_n(static_cast<size_t>(num_k));
   for (int j = 0; j < num_k; ++j) log_n[static_cast<size_t>(j)] = log_density(view, j, x.data());
   const int nearest = nearest_gaussian(log_n.data(), num_k);
   if (nearest != k || !in_domain(view, log_n.data(), nearest)) return false;  // not active here

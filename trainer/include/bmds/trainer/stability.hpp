@@ -131,7 +131,7 @@ class StabilityChecker {
   void check_planes(const Mixture& model, const std::vector<int>& planes, bool stop_at_failure,
                     StabilityResult& result) const;
   bool check_plane_point(const Mixture& model, int k, const Eigen::VectorXd& x,
-                         StabilityResult& result) const;
+                         std::vector<double>& log_n, StabilityResult& result) const;
 
   CheckSet set_;
   std::vector<Eigen::VectorXd> plane_added_;
