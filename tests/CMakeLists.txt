@@ -134,6 +134,8 @@ add_test(NAME runtime_eigen_no_malloc_positive_control COMMAND test_eigen_no_mal
 set_tests_properties(runtime_eigen_no_malloc_positive_control PROPERTIES
   PASS_REGULAR_EXPRESSION "heap allocation is forbidden")
 bmds_add_runtime_test(test_lyapunov_field SOURCES test_lyapunov_field.cpp LIBS bmds::model)
+bmds_add_runtime_test(test_tree_model SOURCES test_tree_model.cpp LIBS bmds::model bmds::runtime
+  bmds::deterministic)
 bmds_add_runtime_test(test_golden_bits SOURCES test_golden_bits.cpp
   LIBS bmds::runtime bmds::model bmds::deterministic)
 

@@ -129,6 +129,8 @@ TEST_CASE("the golden headers are exactly what the generator emits today (drift 
       {"example_trained.json", "examplef", ScalarType::kFloat, "example_trained_float.hpp"},
       {"example_lyapunov.json", "examplelyap", ScalarType::kDouble, "example_lyapunov_double.hpp"},
       {"example_lyapunov.json", "examplelyapf", ScalarType::kFloat, "example_lyapunov_float.hpp"},
+      {"example_tree.json", "exampletree", ScalarType::kDouble, "example_tree_double.hpp"},
+      {"example_tree.json", "exampletreef", ScalarType::kFloat, "example_tree_float.hpp"},
   };
   for (const auto& g : goldens) {
     INFO(g.header << " (regenerate with scripts/update_golden_headers)");

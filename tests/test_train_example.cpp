@@ -2,6 +2,7 @@
 // trajectories converge (checked independently of the trainer), and the result is reproducible.
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -203,15 +204,49 @@ TEST_CASE("a user e_max below the initial error stops training with the initial 
                     Catch::Contains("initial model's error") && Catch::Contains("e_max = 0.01"));
 }
 
-TEST_CASE("demonstrations of opposite patterns are refused with the groups named") {
+namespace {
+
+// Demos 3 and 4 mirrored through the target: they reach it from the other side, the other way.
+Demonstrations two_patterns() {
   Demonstrations demos = make_example_demonstrations(1, 4);
-  for (int i = 2; i < 4; ++i) {  // mirror two demos: they reach the target from the other side
-    demos[static_cast<size_t>(i)].pos.row(0) *= -1.0;
-    demos[static_cast<size_t>(i)].pos.row(1) *= -1.0;
-    if (demos[static_cast<size_t>(i)].vel.size() > 0) demos[static_cast<size_t>(i)].vel *= -1.0;
+  for (size_t i = 2; i < 4; ++i) {
+    demos[i].pos *= -1.0;
+    if (demos[i].vel.size() > 0) demos[i].vel *= -1.0;
   }
-  CHECK_THROWS_WITH(train(demos, TrainParameters{}),
-                    Catch::Contains("2 different patterns") && Catch::Contains("{1,2} {3,4}"));
+  return demos;
+}
+
+TrainParameters quick() {
+  TrainParameters p;
+  p.restarts = 1;
+  p.num_samples = 30;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("demonstrations of two patterns train one model: a chain per group, both from G^1") {
+  const Demonstrations demos = two_patterns();
+  const TrainingResult tree = train(demos, quick());
+  INFO(tree.model.report.dump(1));
+  CHECK(tree.report.patterns == std::vector<std::vector<int>>{{1, 2}, {3, 4}});
+  const std::vector<int>& parents = tree.model.parents;
+  REQUIRE(parents.size() == tree.model.gaussians.size());
+  CHECK(std::count(parents.begin(), parents.end(), 0) == 2);  // two chains leave G^1
+  CHECK(tree.report.certificate.holds);
+  CHECK(tree.report.convergence.converged == tree.report.convergence.starts);
+  // Integrated here, not by the trainer: every demo's start reaches the target.
+  std::vector<Eigen::VectorXd> starts;
+  for (const Demonstration& d : demos) starts.push_back(d.pos.col(0));
+  const auto roll = bmds::test::rollouts(tree.model, starts, 0.5, 0.005, 120.0);
+  CHECK(roll.converged == roll.starts);
+  // The control: the same demos on one chain (the paper's reading) fit them worse.
+  TrainParameters one = quick();
+  one.pattern_similarity = -1.0;
+  const TrainingResult chain = train(demos, one);
+  CHECK(chain.model.parents.empty());
+  CHECK(chain.report.patterns.size() == 1);
+  CHECK(tree.report.e_bar < 0.8 * chain.report.e_bar);
 }
 
 TEST_CASE("(b) skips only D's rim, and --b-core = alpha requires it everywhere in D") {

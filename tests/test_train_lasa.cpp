@@ -1,12 +1,13 @@
 // BM at its defaults (the smooth field) on every LASA shape found in ../shared/lasa (or
 // $BMDS_LASA_DIR): training ends with every condition satisfied and e_bar <= e_max, and
 // trajectories from the demo starts and from a 16 x 16 grid over the demos' box enlarged by 50%
-// converge (integrated here, independently of the trainer's own check). Multi_Models shapes are
-// refused with their pattern groups, and each group trains. Under the paper's field: GShape with
+// converge (integrated here, independently of the trainer's own check). Multi_Models shapes train
+// one model each, with a chain per pattern group. Under the paper's field: GShape with
 // demos 1-4, whose initial model fails (c), trains after the repair of the initial model and is
 // refused without it; CShape's first validation refutes the certificate at one point, which a
 // validation round repairs. Skipped where the dataset is absent (failed under CI:
 // tests/support/lasa.hpp).
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "bmds/trainer/load_demonstrations.hpp"
@@ -32,7 +33,7 @@ TrainParameters paper_field() {
   return p;
 }
 
-TrainingReport check_trains_and_converges(const Demonstrations& demos,
+TrainingResult check_trains_and_converges(const Demonstrations& demos,
                                           const TrainParameters& params = TrainParameters{}) {
   const TrainingResult result = train(demos, params);
   const nlohmann::json& r = result.model.report;
@@ -62,7 +63,7 @@ TrainingReport check_trains_and_converges(const Demonstrations& demos,
       bmds::test::rollouts(result.model, starts, 0.01 * (hi - lo).norm(), 0.005, 120.0);
   INFO(roll.failed.size() << " of " << roll.starts << " starts do not converge");
   CHECK(roll.converged == roll.starts);
-  return result.report;
+  return result;
 }
 
 }  // namespace
@@ -97,7 +98,7 @@ BMDS_LASA_SHAPE(Zshape)
 TEST_CASE("LASA GShape: BM trains, every condition holds, trajectories converge", "[lasa]") {
   Demonstrations demos;
   if (!load_shape("GShape", demos)) return;
-  const TrainingReport report = check_trains_and_converges(demos);
+  const TrainingReport report = check_trains_and_converges(demos).report;
   // Its acceptance set finds (c) failing on Phi^K near the demos' start, where the merges'
   // planes do not look: those points join the merges' plane points (170 of 190 merges were
   // undone without them, K 28).
@@ -107,16 +108,20 @@ TEST_CASE("LASA GShape: BM trains, every condition holds, trajectories converge"
   CHECK(train(demos, paper_field()).report.check_set.plane_points_added == 0);
 }
 
-TEST_CASE("LASA Multi_Models: refused with their pattern groups, and each group trains", "[lasa]") {
-  for (const char* shape : {"Multi_Models_1", "Multi_Models_2"}) {
+TEST_CASE("LASA Multi_Models: one model each, a chain per pattern group from G^1", "[lasa]") {
+  const std::vector<std::pair<const char*, std::vector<std::vector<int>>>> shapes{
+      {"Multi_Models_1", {{1, 2, 3}, {4, 5}, {6, 7}}},
+      {"Multi_Models_2", {{1, 2, 3, 4}, {5, 6, 7}}},
+      {"Multi_Models_4", {{1, 2, 3, 4}, {5, 6, 7}}}};
+  for (const auto& [shape, groups] : shapes) {
     Demonstrations demos;
     if (!load_shape(shape, demos)) return;
     INFO(shape);
-    CHECK_THROWS_WITH(train(demos, TrainParameters{}), Catch::Contains("different patterns"));
+    const TrainingResult result = check_trains_and_converges(demos);
+    CHECK(result.report.patterns == groups);
+    const std::vector<int>& parents = result.model.parents;
+    CHECK(std::count(parents.begin(), parents.end(), 0) == static_cast<long>(groups.size()));
   }
-  Demonstrations demos;
-  if (!load_shape("Multi_Models_2", demos)) return;
-  check_trains_and_converges(Demonstrations(demos.begin(), demos.begin() + 4));  // group {1,2,3,4}
 }
 
 TEST_CASE(
@@ -128,7 +133,7 @@ TEST_CASE(
   TrainParameters paper = paper_field();
   paper.repair = false;
   CHECK_THROWS_WITH(train(first4, paper), Catch::Contains("plane points fail (c)"));
-  const TrainingReport report = check_trains_and_converges(first4, paper_field());
+  const TrainingReport report = check_trains_and_converges(first4, paper_field()).report;
   CHECK(report.repair.rounds > 0);
   CHECK(report.repair.c.failed > 0);
   CHECK(report.initial_checks.c.failed == 0);
@@ -144,7 +149,7 @@ TEST_CASE("LASA CShape: the certificate the validation refutes is repaired by a 
   CHECK_FALSE(refuted.report.certificate.holds);
   CHECK(refuted.report.certificate.b_new > 0);
   CHECK_THAT(refuted.report.certificate.reason, Catch::Contains("(b) fails at"));
-  const TrainingReport repaired = check_trains_and_converges(demos, paper_field());
+  const TrainingReport repaired = check_trains_and_converges(demos, paper_field()).report;
   CHECK(repaired.validation.round == 1);
   CHECK(repaired.certificate.holds);
   CHECK(repaired.validation.seed != refuted.report.validation.seed);  // judged on fresh points

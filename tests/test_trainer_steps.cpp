@@ -130,7 +130,7 @@ TEST_CASE("the target Gaussian satisfies (e), is SPD, and its bias makes f(0) va
   double radius = 0.0;
   GaussianRecord g1 = fit_target_gaussian(ctx, 0, 1, &radius);
   const GaussianRecord g2 = fit_gaussian(ctx, 2, 2);
-  set_target_bias(g1, &g2);
+  set_target_bias(g1, {&g2});
   CHECK(g1.mu.head(2).isZero(0.0));
   CHECK(radius > 0.0);
   const Eigen::MatrixXd sym = 0.5 * (g1.A + g1.A.transpose());

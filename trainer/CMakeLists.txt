@@ -17,6 +17,7 @@ target_compile_features(bmds_demonstrations PUBLIC cxx_std_17)
 
 add_library(bmds_trainer STATIC
   src/accuracy.cpp
+  src/chain_layout.cpp
   src/check_set.cpp
   src/convergence.cpp
   src/density_table.cpp

@@ -59,7 +59,8 @@ void add_train_options(CLI::App& cmd, TrainOptions& options) {
       ->delimiter(',');
   cmd.add_option("--pattern-similarity", p.pattern_similarity,
                  "Demos whose velocity directions agree less than this (mean cosine) are "
-                 "different patterns: refused")
+                 "different patterns: one chain of Gaussians each, all from G^1 (-1: one chain, "
+                 "as in the paper)")
       ->capture_default_str();
   cmd.add_flag("--no-repair", options.no_repair,
                "Refuse an initial model that fails a stability condition, as in the paper "

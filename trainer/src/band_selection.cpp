@@ -8,7 +8,6 @@
 
 #include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/accuracy.hpp"
-#include "bmds/trainer/gaussian_fit.hpp"
 
 namespace bmds::trainer {
 namespace {
@@ -30,21 +29,18 @@ AlignedDemos without_demo(const AlignedDemos& all, int left_out) {
   return out;
 }
 
-// The model's structure (its Gaussians' sample ranges) fitted again on `data`.
+// The model's structure (its Gaussians' sample ranges on `layout`) fitted again on `data`.
 Mixture refit(const Mixture& model, const MixtureBuilder& builder, const AlignedDemos& data,
-              const TrainParameters& params, const PreprocessedDemos& demos) {
+              const ChainLayout& layout, const TrainParameters& params,
+              const PreprocessedDemos& demos) {
   const FitContext ctx{data, params, demos.diag, demos.v_max};
   std::vector<model::GaussianRecord> gs;
-  for (size_t k = 0; k < model.gaussians.size(); ++k) {
-    const model::GaussianRecord& g = model.gaussians[k];
+  for (const model::GaussianRecord& g : model.gaussians) {
     const SampleRange range{g.first_sample - 1, g.last_sample - 1};
-    const double scale = builder.rho_x_scale(range);
-    gs.push_back(k == 0 ? fit_target_gaussian(ctx, range.first, range.second, nullptr, scale)
-                        : fit_gaussian(ctx, range.first, range.second, scale));
+    gs.push_back(fit_range(ctx, layout, range, builder.rho_x_scale(range)));
   }
-  set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
   DensityTable training(training_points(data));
-  return assemble(std::move(gs), params.alpha, training, model.packed.field);
+  return finish_mixture(std::move(gs), layout, params.alpha, training, model.packed.field);
 }
 
 // LASA's velocity error, mean of |v - f| / sqrt(d), over the samples moving at >= min_speed.
@@ -71,14 +67,20 @@ std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& buil
                                 const PreprocessedDemos& demos, const AlignedDemos& aligned,
                                 const TrainParameters& params, const std::vector<double>& widths) {
   std::vector<double> errors(widths.size(), 0.0);
-  const int n = aligned.num_demos;
-  for (int j = 0; j < n; ++j) {
-    Mixture fold = refit(model, builder, without_demo(aligned, j), params, demos);
+  // A demo alone on its chain leaves no demo to fit that chain on: it makes no fold.
+  std::vector<std::pair<int, ChainLayout>> folds;
+  for (int j = 0; j < aligned.num_demos; ++j) {
+    ChainLayout layout;
+    if (without_demo(builder.layout(), j, layout)) folds.emplace_back(j, std::move(layout));
+  }
+  const double count = static_cast<double>(folds.size());
+  for (const auto& [j, layout] : folds) {
+    Mixture fold = refit(model, builder, without_demo(aligned, j), layout, params, demos);
     const auto& pos = demos.pos[static_cast<size_t>(j)];
     const auto& vel = demos.vel[static_cast<size_t>(j)];
     for (size_t w = 0; w < widths.size(); ++w) {
       fold.packed.field.band_width = widths[w];
-      errors[w] += velocity_error(fold, pos, vel, 0.01 * demos.v_max) / n;
+      errors[w] += velocity_error(fold, pos, vel, 0.01 * demos.v_max) / count;
     }
   }
   return errors;

@@ -3,20 +3,32 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace bmds::trainer {
 namespace {
 
-// The pooled samples of aligned indices [first, last]: d x N positions and velocities.
-void pool(const AlignedDemos& data, int first, int last, Eigen::MatrixXd& x, Eigen::MatrixXd& v) {
-  const int per = data.num_demos;
+// The pooled samples of aligned indices [first, last] of `demos` (null: every demo): d x N
+// positions and velocities.
+void pool(const AlignedDemos& data, int first, int last, const std::vector<int>* demos,
+          Eigen::MatrixXd& x, Eigen::MatrixXd& v) {
+  const int per = demos ? static_cast<int>(demos->size()) : data.num_demos;
   const int count = (last - first + 1) * per;
   x.resize(data.dim, count);
   v.resize(data.dim, count);
   for (int t = first; t <= last; ++t) {
-    x.middleCols((t - first) * per, per) = data.pos[static_cast<size_t>(t)];
-    v.middleCols((t - first) * per, per) = data.vel[static_cast<size_t>(t)];
+    const Eigen::MatrixXd& pos = data.pos[static_cast<size_t>(t)];
+    const Eigen::MatrixXd& vel = data.vel[static_cast<size_t>(t)];
+    if (!demos) {
+      x.middleCols((t - first) * per, per) = pos;
+      v.middleCols((t - first) * per, per) = vel;
+      continue;
+    }
+    for (int i = 0; i < per; ++i) {
+      x.col((t - first) * per + i) = pos.col((*demos)[static_cast<size_t>(i)]);
+      v.col((t - first) * per + i) = vel.col((*demos)[static_cast<size_t>(i)]);
+    }
   }
 }
 
@@ -50,10 +62,11 @@ double spectral_radius(const Eigen::MatrixXd& a) {
   return es.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last, double rho_x_scale) {
+model::GaussianRecord fit_gaussian(const FitContext& ctx, int first, int last, double rho_x_scale,
+                                   const std::vector<int>* demos) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
-  pool(ctx.data, first, last, x, v);
+  pool(ctx.data, first, last, demos, x, v);
   const Eigen::Index n = x.cols();
   Eigen::MatrixXd joint(2 * d, n);
   joint << x, v;
@@ -80,7 +93,7 @@ model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int 
                                           double* radius_out, double rho_x_scale) {
   const int d = ctx.data.dim;
   Eigen::MatrixXd x, v;
-  pool(ctx.data, first, last, x, v);
+  pool(ctx.data, first, last, nullptr, x, v);
   const Eigen::Index n = x.cols();
   model::GaussianRecord g;
   g.first_sample = first + 1;
@@ -144,14 +157,17 @@ model::GaussianRecord fit_target_gaussian(const FitContext& ctx, int first, int 
   return g;
 }
 
-void set_target_bias(model::GaussianRecord& g1, const model::GaussianRecord* g2) {
+void set_target_bias(model::GaussianRecord& g1,
+                     const std::vector<const model::GaussianRecord*>& children) {
   const Eigen::Index d = g1.B.size();
-  if (g2 == nullptr) {
-    g1.B.setZero();
-  } else {
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d);
+  g1.B.setZero();
+  double best = -std::numeric_limits<double>::infinity();
+  for (const model::GaussianRecord* g2 : children) {
     const double log_ratio = log_gauss(zero, g2->mu.head(d), g2->sigma.topLeftCorner(d, d)) -
                              log_gauss(zero, zero, g1.sigma.topLeftCorner(d, d));
+    if (!(log_ratio > best)) continue;
+    best = log_ratio;
     g1.B = -std::exp(log_ratio) * g2->B;
   }
   // mu_v^1 = A^1 mu_x^1 + B^1 = B^1, since mu_x^1 = 0.

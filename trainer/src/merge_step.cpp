@@ -47,11 +47,31 @@ Verdict MergeStep::try_merge(const MergeState& now, int i, MergeState& next, Acc
   return check(now, i, next);
 }
 
+namespace {
+
+// The Gaussians a merge into G^i changes the subregions of: G^i, its parent and its children
+// (for a chain: i - 1, i, i + 1).
+MergeScope merge_scope(const Mixture& model, int i) {
+  MergeScope scope;
+  const model::PackedModel& p = model.packed;
+  if (p.parent[static_cast<size_t>(i)] >= 0)
+    scope.gaussians.push_back(p.parent[static_cast<size_t>(i)]);
+  scope.gaussians.push_back(i);
+  for (int c = p.first_child[static_cast<size_t>(i)]; c >= 0;
+       c = p.next_sibling[static_cast<size_t>(c)])
+    scope.gaussians.push_back(c);
+  std::sort(scope.gaussians.begin(), scope.gaussians.end());
+  return scope;
+}
+
+}  // namespace
+
 Verdict MergeStep::check(const MergeState& now, int i, MergeState& next) {
-  const int last = next.model.size() - 1;
-  std::vector<int> planes;
-  for (int k = std::max(1, i - 1); k <= std::min(last, i + 1); ++k) planes.push_back(k);
-  const MergeScope scope{std::max(0, i - 1), std::min(last, i + 1)};
+  const MergeScope scope = merge_scope(next.model, i);
+  std::vector<int> planes;  // G^1 has none
+  for (int k : scope.gaussians) {
+    if (k > 0) planes.push_back(k);
+  }
   // (b) may fail at no more check points than before the merge.
   const long budget = now.mesh.failed_count;
   StabilityResult r =

@@ -41,12 +41,13 @@ void solve_target_bias(Mixture& m) {
 }  // namespace
 
 Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha, DensityTable& training,
-                 const model::FieldSpec& field) {
+                 const model::FieldSpec& field, std::vector<int> parents) {
   Mixture m;
   m.gaussians = std::move(gaussians);
+  m.parents = std::move(parents);
   // delta is not known before the densities: pack with a placeholder, then set it.
   m.packed = model::pack_model(Eigen::VectorXd::Zero(m.gaussians.front().B.size()), m.gaussians,
-                               1.0, field);
+                               1.0, field, m.parents);
   const auto columns = training.columns(m.gaussians, m.packed);
   const int num_k = m.size();
   std::vector<double> log_n(static_cast<size_t>(num_k));

@@ -8,8 +8,9 @@
 namespace bmds::trainer {
 
 MixtureBuilder::MixtureBuilder(const PreprocessedDemos& demos, const AlignedDemos& aligned,
-                               const TrainParameters& params)
+                               const TrainParameters& params, const ChainLayout* layout)
     : aligned_(aligned),
+      layout_(layout ? *layout : one_chain(aligned.num_demos, aligned.num_samples)),
       params_(params),
       fit_{aligned, params, demos.diag, demos.v_max},
       training_(training_points(aligned)),
@@ -21,15 +22,18 @@ std::vector<SampleRange> MixtureBuilder::initial_ranges() const {
   const int n_start =
       std::max(2, 1 + static_cast<int>(std::lround(params_.start_fraction * (t - 1))));
   std::vector<SampleRange> ranges{{0, n_end - 1}};
-  for (int i = n_end; i < t - n_start; ++i) ranges.emplace_back(i, i);
-  ranges.emplace_back(t - n_start, t - 1);
+  for (size_t c = 0; c < layout_.chains.size(); ++c) {
+    const int at = layout_.offset(static_cast<int>(c));
+    for (int i = n_end; i < t - n_start; ++i) ranges.emplace_back(at + i, at + i);
+    ranges.emplace_back(at + t - n_start, at + t - 1);
+  }
   return ranges;
 }
 
 Mixture MixtureBuilder::build(const std::vector<SampleRange>& ranges) {
   std::vector<model::GaussianRecord> gs;
   gs.reserve(ranges.size());
-  for (size_t k = 0; k < ranges.size(); ++k) gs.push_back(fit(ranges[k], k == 0));
+  for (const SampleRange& range : ranges) gs.push_back(fit(range));
   return finish(std::move(gs));
 }
 
@@ -37,7 +41,7 @@ Mixture MixtureBuilder::merge(const Mixture& model, int i) {
   std::vector<model::GaussianRecord> gs = model.gaussians;
   const size_t at = static_cast<size_t>(i);
   const SampleRange joined{gs[at].first_sample - 1, gs[at + 1].last_sample - 1};
-  gs[at] = fit(joined, i == 0);
+  gs[at] = fit(joined);
   gs.erase(gs.begin() + i + 1);
   return finish(std::move(gs));
 }
@@ -69,15 +73,35 @@ std::vector<std::pair<SampleRange, double>> MixtureBuilder::raised() const {
   return out;
 }
 
-model::GaussianRecord MixtureBuilder::fit(const SampleRange& range, bool target) {
-  const double scale = rho_x_scale(range);
-  if (!target) return fit_gaussian(fit_, range.first, range.second, scale);
-  return fit_target_gaussian(fit_, range.first, range.second, &a1_radius_, scale);
+model::GaussianRecord MixtureBuilder::fit(const SampleRange& range) {
+  return fit_range(fit_, layout_, range, rho_x_scale(range), &a1_radius_);
 }
 
 Mixture MixtureBuilder::finish(std::vector<model::GaussianRecord> gs) {
-  set_target_bias(gs.front(), gs.size() > 1 ? &gs[1] : nullptr);
-  return assemble(std::move(gs), params_.alpha, training_, field_);
+  return finish_mixture(std::move(gs), layout_, params_.alpha, training_, field_);
+}
+
+model::GaussianRecord fit_range(const FitContext& ctx, const ChainLayout& layout,
+                                const SampleRange& range, double rho_x_scale, double* a1_radius) {
+  const int at = layout.offset(layout.chain_of(range.first));
+  const int first = range.first - at, last = range.second - at;
+  model::GaussianRecord g =
+      range.first == 0 ? fit_target_gaussian(ctx, first, last, a1_radius, rho_x_scale)
+                       : fit_gaussian(ctx, first, last, rho_x_scale, layout.demos_of(range));
+  g.first_sample += at;
+  g.last_sample += at;
+  return g;
+}
+
+Mixture finish_mixture(std::vector<model::GaussianRecord> gs, const ChainLayout& layout,
+                       double alpha, DensityTable& training, const model::FieldSpec& field) {
+  std::vector<int> parents = layout.parents(gs);
+  std::vector<const model::GaussianRecord*> children;
+  for (size_t k = 1; k < gs.size(); ++k) {
+    if (parents.empty() ? k == 1 : parents[k] == 0) children.push_back(&gs[k]);
+  }
+  set_target_bias(gs.front(), children);
+  return assemble(std::move(gs), alpha, training, field, std::move(parents));
 }
 
 model::FieldSpec field_spec(const TrainParameters& params, const PreprocessedDemos& demos) {

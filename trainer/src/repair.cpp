@@ -8,10 +8,14 @@
 namespace bmds::trainer {
 namespace {
 
-// Subregion Omega^(r+1) (0-based r) is driven by G^(r+1) and G^(r+2), Omega^K by G^K alone.
-void add_region(int region, int num_k, std::set<int>& out) {
-  out.insert(region);
-  if (region + 1 < num_k) out.insert(region + 1);
+// G^k and its children: the Gaussians of the subregions before Phi^k (for a chain, Omega^(k+1)
+// is driven by G^(k+1) and G^(k+2), Omega^K by G^K alone).
+void add_region(const Mixture& model, int k, std::set<int>& out) {
+  out.insert(k);
+  const model::PackedModel& p = model.packed;
+  for (int c = p.first_child[static_cast<size_t>(k)]; c >= 0;
+       c = p.next_sibling[static_cast<size_t>(c)])
+    out.insert(c);
 }
 
 int nearest_at(const Mixture& model, const Eigen::VectorXd& x) {
@@ -27,7 +31,6 @@ int nearest_at(const Mixture& model, const Eigen::VectorXd& x) {
 std::vector<int> offending_gaussians(const Mixture& model, const StabilityChecker& checker,
                                      const MeshVerdicts& mesh, const StabilityResult& result,
                                      long b_budget, const ConvergenceResult& d1) {
-  const int num_k = model.size();
   std::set<int> out;
   if (result.b.failed > b_budget) {
     const Eigen::MatrixXd& points = checker.check_set().points;
@@ -35,15 +38,17 @@ std::vector<int> offending_gaussians(const Mixture& model, const StabilityChecke
       if (!mesh.failed[p]) continue;
       const auto ev =
           evaluate_centred(model.view(), points.col(static_cast<Eigen::Index>(p)).data());
-      if (ev.region > 0) add_region(ev.region - 1, num_k, out);
+      if (ev.region == 0) continue;
+      out.insert(ev.region - 1);
+      if (ev.branch > 0) out.insert(ev.branch - 1);
     }
   }
-  for (int k : result.c_failed_planes) add_region(k, num_k, out);
-  if (!result.a_holds || !result.e_holds) add_region(0, num_k, out);
+  for (int k : result.c_failed_planes) add_region(model, k, out);
+  if (!result.a_holds || !result.e_holds) add_region(model, 0, out);
   for (const Eigen::VectorXd& end : d1.failed_ends) {
     const int j = nearest_at(model, end);
-    if (j > 0) out.insert(j - 1);
-    add_region(j, num_k, out);
+    if (j > 0) out.insert(model.packed.parent[static_cast<size_t>(j)]);
+    add_region(model, j, out);
   }
   return {out.begin(), out.end()};
 }

@@ -51,14 +51,15 @@ RestartOutcome Restart::run(int restart) {
   return run;
 }
 
-// Algorithm 1: random untried adjacent pairs until none is left.
+// Algorithm 1: random untried adjacent pairs (neighbours on a chain) until none is left.
 void Restart::merge_all(int restart, Random& rng, std::vector<MergeState>& history, Tried& tried,
                         MergeCounts& counts) {
   for (;;) {
     const MergeState& now = history.back();
     std::vector<int> untried;
     for (int i = 0; i + 1 < now.model.size(); ++i) {
-      if (tried.count(pair_key(now.model, i)) == 0) untried.push_back(i);
+      if (builder_.mergeable(now.model, i) && tried.count(pair_key(now.model, i)) == 0)
+        untried.push_back(i);
     }
     if (untried.empty()) return;
     const int i = untried[rng.index(untried.size())];

@@ -152,7 +152,7 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
       out->zone[at] = zone;
     }
     if (incremental) {
-      if (id == previous->nearest_id[at] && (nearest < scope->lo || nearest > scope->hi) &&
+      if (id == previous->nearest_id[at] && !scope->contains(nearest) &&
           zone == previous->zone[at]) {
         if (out) out->failed[at] = previous->failed[at];
         continue;  // same nearest Gaussian, same pair, same zone of D: the verdict stands
@@ -253,8 +253,10 @@ bool StabilityChecker::check_plane_point(const Mixture& model, int k, const Eige
   if (nearest != k || !in_domain(view, log_n.data(), nearest)) return false;  // not active here
   Eigen::VectorXd f(d), f_other(d);
   const long failed_before = result.c.failed;
-  // kSmooth too: on Phi^k G^k drives only the pair before it (the one-sided plane blend).
-  const Subregion before{k, k + 1 < num_k ? k + 1 : -1}, past{k - 1, k};
+  // kSmooth too: on Phi^k G^k drives only the pair before it (the one-sided plane blend). G^k
+  // (k > 0) is on a chain: one child at most.
+  const size_t at = static_cast<size_t>(k);
+  const Subregion before{k, model.packed.first_child[at]}, past{model.packed.parent[at], k};
   region_velocity(view, before, x.data(), log_n.data(), f.data());
   region_velocity(view, past, x.data(), log_n.data(), f_other.data());
   tally(result.c, g.v.dot(f), f.norm());

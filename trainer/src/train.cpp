@@ -31,25 +31,27 @@ TrainParameters resolve_parameters(const Demonstrations& demos, const TrainParam
   return params;
 }
 
-// One chain of Gaussians represents one pattern: refuses demos that follow several.
-void refuse_several_patterns(const AlignedDemos& aligned, const TrainParameters& params) {
+// One chain of Gaussians per pattern group of the demos (a tree when there are several).
+ChainLayout pattern_layout(const AlignedDemos& aligned, const TrainParameters& params,
+                           std::vector<std::vector<int>>& patterns, const ProgressFn& progress) {
   const auto groups = pattern_groups(direction_similarity(aligned), params.pattern_similarity);
-  if (groups.size() <= 1) return;
-  std::ostringstream os;
-  os << "the demonstrations follow " << groups.size()
-     << " different patterns (velocity directions at the same normalized time disagree; "
-        "mean cosine below "
-     << params.pattern_similarity << " between groups):";
+  patterns.clear();
   for (const auto& g : groups) {
-    os << " {";
-    for (size_t i = 0; i < g.size(); ++i) os << (i ? "," : "") << g[i] + 1;
-    os << "}";
+    patterns.emplace_back();
+    for (int demo : g) patterns.back().push_back(demo + 1);
   }
-  os << ". Binary Merging learns one time-indexed chain of Gaussians, i.e. one pattern: train "
-        "each group on its own with --demos (e.g. --demos ";
-  for (size_t i = 0; i < groups.front().size(); ++i) os << (i ? "," : "") << groups.front()[i] + 1;
-  os << ")";
-  throw TrainingError(os.str());
+  if (groups.size() > 1 && progress) {
+    std::ostringstream os;
+    os << groups.size() << " patterns (mean velocity cosine below " << params.pattern_similarity
+       << " between them):";
+    for (const auto& g : patterns) {
+      os << " {";
+      for (size_t i = 0; i < g.size(); ++i) os << (i ? "," : "") << g[i];
+      os << "}";
+    }
+    progress(os.str() + "; one chain of Gaussians each, from G^1");
+  }
+  return chains_of(groups, aligned.num_samples);
 }
 
 // The check set, drawn once from the initial model (the initial model must pass it), and the
@@ -222,6 +224,7 @@ model::ModelFile model_file(const PreprocessedDemos& pre, const Mixture& final_m
   file.alpha = report.parameters.alpha;
   file.delta = final_model.delta;
   file.gaussians = final_model.gaussians;
+  file.parents = final_model.parents;
   file.field = final_model.packed.field;
   record_training(report, file);
   // Binds the certificate to these numbers: an edited model is no longer certified.
@@ -240,10 +243,10 @@ TrainingResult train(const Demonstrations& demos, const TrainParameters& given,
   const TrainParameters& params = report.parameters;
   const PreprocessedDemos pre = preprocess(demos, params);
   const AlignedDemos aligned = align(pre, params.num_samples);
-  refuse_several_patterns(aligned, params);
+  const ChainLayout layout = pattern_layout(aligned, params, report.patterns, progress);
   out.warnings = pre.warnings;
 
-  MixtureBuilder builder(pre, aligned, params);
+  MixtureBuilder builder(pre, aligned, params, &layout);
   InitialModel initial = build_initial_model(builder, params, progress);
   choose_merging_band(builder, initial, pre, params, progress);
   TrainingChecks checks =

@@ -173,6 +173,7 @@ json report_json(const TrainingReport& r) {
           {"box_min", vector_json(r.box_min)},
           {"box_max", vector_json(r.box_max)},
           {"demos", r.demos},
+          {"patterns", r.patterns},
           {"warnings", r.warnings}};
 }
 

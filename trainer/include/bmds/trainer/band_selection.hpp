@@ -20,7 +20,8 @@ namespace bmds::trainer {
 /// aligned samples of its sample range, delta is taken
 /// from their training points, and the error is the RMSE of f against demo j's velocities at
 /// its samples that move at >= 1% of the peak speed (LASA's form: mean of |v - f| / sqrt(d)).
-/// The structure (the merges) was chosen with demo j: only the fit is left-out. Needs >= 2 demos.
+/// The structure (the merges) was chosen with demo j: only the fit is left-out. A demo alone on
+/// its chain of a tree is not left out (nothing would fit its chain). Needs >= 2 demos.
 std::vector<double> lodo_errors(const Mixture& model, const MixtureBuilder& builder,
                                 const PreprocessedDemos& demos, const AlignedDemos& aligned,
                                 const TrainParameters& params, const std::vector<double>& widths);

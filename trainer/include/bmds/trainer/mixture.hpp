@@ -14,14 +14,15 @@ struct Mixture {
   std::vector<model::GaussianRecord> gaussians;  ///< G^1 ... G^K, with G^1's bias already set
   model::PackedModel packed;
   double delta = 0.0;
+  std::vector<int> parents;  ///< the tree (ModelFile::parents); empty: one chain
   model::PackedView view() const { return packed.view(); }
   int size() const { return static_cast<int>(gaussians.size()); }
 };
 
 /// Packs the Gaussians for `field` and sets delta from the training points (the aligned
 /// samples). For a smooth field, G^1's bias is then re-solved so that f(0) = 0 (condition (a)):
-/// G^1's bias on entry is the paper's pair construction.
+/// G^1's bias on entry is the paper's pair construction. `parents`: the tree (empty: a chain).
 Mixture assemble(std::vector<model::GaussianRecord> gaussians, double alpha, DensityTable& training,
-                 const model::FieldSpec& field = {});
+                 const model::FieldSpec& field = {}, std::vector<int> parents = {});
 
 }  // namespace bmds::trainer

@@ -14,7 +14,8 @@ struct TrainParameters {
   double end_fraction = 0.02;         ///< G^1 covers this last fraction of the motion
   double start_fraction = 0.03;       ///< G^K covers this first fraction
   double pattern_similarity = 0.2;    ///< demos whose mean velocity cosine is below this (single
-                                      ///< linkage) count as different patterns and are refused
+                                      ///< linkage) are different patterns: one chain each, from
+                                      ///< G^1 (-1: every demo on one chain, as in the paper)
   // Regularization of Eq. 13: Sxx += (rho_x L)^2 I, Svv += (rho_v v_max)^2 I.
   double rho_x = 0.02;      ///< when the Gaussian has more samples than dimensions
   double rho_x_few = 0.03;  ///< when it has at most d samples (Sxx is rank deficient)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,13 +63,13 @@ struct BandVerdicts {
   std::vector<Eigen::VectorXd> stalled;  ///< target-centred
 };
 
-/// What a merge changed: the Gaussians (0-based, in the new model) whose subregions involve the
-/// merged one, [lo, hi]. Points whose nearest Gaussian lies outside, did not change, and whose
-/// membership of D did not change keep their verdicts ("a merge's checks cover the subregions
-/// it changes").
+/// What a merge changed: the Gaussians (0-based, in the new model, ascending) whose subregions
+/// involve the merged one. Points whose nearest Gaussian is not among them, did not change, and
+/// whose membership of D did not change keep their verdicts ("a merge's checks cover the
+/// subregions it changes").
 struct MergeScope {
-  int lo = 0;
-  int hi = 0;
+  std::vector<int> gaussians;
+  bool contains(int k) const { return std::binary_search(gaussians.begin(), gaussians.end(), k); }
 };
 
 class StabilityChecker {

@@ -145,6 +145,8 @@ struct TrainingReport {
   std::vector<int> dropped_stationary;  ///< per demo
   Eigen::VectorXd box_min, box_max;     ///< the demos' box, original coordinates
   int demos = 0;
+  /// The pattern groups found (demos 1-based), one chain of the model each.
+  std::vector<std::vector<int>> patterns;
   std::vector<std::string> warnings;
 };
 
