@@ -5,8 +5,8 @@
 //   bmds_train_benchmark [LASA_MAT_DIR] [--restarts R] [--samples T] [--seed S] [--b-core C]
 //                        [--no-retry-changed] [--paper-field] [--only Shape1,Shape2]
 //
-// The folder (the mat/ folder or its parent) defaults to $BMDS_LASA_DIR. Shapes that hold
-// several patterns (Multi_Models_*) are reported as refused.
+// The folder (the mat/ folder or its parent) defaults to $BMDS_LASA_DIR. A shape whose training
+// fails is reported as refused, with the trainer's reason.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

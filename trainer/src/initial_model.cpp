@@ -20,8 +20,8 @@ std::string core_failure(const StabilityResult& r) {
      << " check points fail (b), " << r.c.failed << " of " << r.c.checked
      << " plane points fail (c), (a) " << (r.a_holds ? "holds" : "fails") << ", (e) "
      << (r.e_holds ? "holds" : "fails") << "); first: " << r.first_failure
-     << ". Check that the demonstrations follow one pattern to one target, or try another "
-        "--samples";
+     << ". Check that the demonstrations reach one target; if some follow another pattern, a "
+        "higher --pattern-similarity gives them a chain of their own; or try another --samples";
   return os.str();
 }
 
