@@ -6,20 +6,13 @@
 
 #include "bmds/trainer/accuracy.hpp"
 #include "bmds/trainer/check_set.hpp"
-#include "bmds/trainer/example_demonstrations.hpp"
-#include "bmds/trainer/initial_model.hpp"
-#include "bmds/trainer/train.hpp"
+#include "support/example_initial_model.hpp"
 
 using namespace bmds::trainer;
 
 TEST_CASE("(c) failures that a denser set found are checked on every plane once added") {
-  TrainParameters p;
-  p.b_core = 1.0;  // the d <= 2 default that train() resolves
-  const Demonstrations demos = make_example_demonstrations(1);
-  const PreprocessedDemos pre = preprocess(demos, p);
-  const AlignedDemos aligned = align(pre, p.num_samples);
-  MixtureBuilder builder(pre, aligned, p);
-  const InitialModel initial = build_initial_model(builder, p, {});
+  const bmds::test::ExampleInitialModel example;
+  const auto& [p, pre, aligned, builder, initial] = example;
   std::vector<bmds::model::GaussianRecord> gaussians = initial.model.gaussians;
   const int k = static_cast<int>(gaussians.size()) / 2;
   gaussians[static_cast<size_t>(k)].A *= -1.0;  // its pair now drives back across Phi^k

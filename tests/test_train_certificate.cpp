@@ -11,6 +11,7 @@
 #include "bmds/trainer/initial_model.hpp"
 #include "bmds/trainer/train.hpp"
 #include "bmds/trainer/validation.hpp"
+#include "support/example_initial_model.hpp"
 #include "support/lifted_example.hpp"
 
 using namespace bmds::trainer;
@@ -82,13 +83,8 @@ TEST_CASE("smooth field (b): the blend's reading or every contributing subregion
   // The bundled example's initial model under the smooth field: its G^1 carries a large B^1
   // (it cancels the whole blend at the target), so Omega^1's pair fails its own (b) near the
   // target where the blend passes Omega^1's. Either reading holding is what (b) asks.
-  TrainParameters p;  // the default field: smooth
-  p.b_core = 1.0;     // the d <= 2 default that train() resolves
-  const Demonstrations demos = make_example_demonstrations(1);
-  const PreprocessedDemos pre = preprocess(demos, p);
-  const AlignedDemos aligned = align(pre, p.num_samples);
-  MixtureBuilder builder(pre, aligned, p);
-  const InitialModel initial = build_initial_model(builder, p, {});
+  const bmds::test::ExampleInitialModel example;  // the default field: smooth
+  const auto& [p, pre, aligned, builder, initial] = example;
   const bmds::model::PackedView view = initial.model.view();
   StabilityChecker checker(make_check_set(initial.model, pre, aligned, p, 11, 0, false), p,
                            pre.diag, pre.v_max);
