@@ -1,5 +1,6 @@
 # Offline trainer: may allocate and throw. Everything here is linked into the `bmds` tool.
 find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
 
 # Reading demonstrations (docs/input-formats.md): its own library, so that the fuzz targets
 # (fuzz/) build the readers without the training code.
@@ -48,5 +49,5 @@ target_include_directories(bmds_trainer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 # the deterministic generated build it certifies.
 target_link_libraries(bmds_trainer
   PUBLIC bmds::demonstrations bmds::model bmds::runtime bmds::deterministic Eigen3::Eigen
-  PRIVATE bmds::warnings)
+  PRIVATE bmds::warnings Threads::Threads)
 target_compile_features(bmds_trainer PUBLIC cxx_std_17)

@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "bmds/runtime/evaluate.hpp"
 #include "bmds/trainer/check_set.hpp"
@@ -96,39 +98,94 @@ std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::Ma
   return picked;
 }
 
+namespace {
+
+struct Trajectory {
+  bool reached = false;
+  long steps = 0;
+  long domain_switches = 0;
+  Eigen::VectorXd end;
+};
+
+Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start,
+                     const IntegrationSettings& settings) {
+  const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
+  const double radius2 = settings.radius * settings.radius;
+  Trajectory t;
+  Eigen::VectorXd x = start;
+  bool inside = true;
+  bool first = true;
+  for (; t.steps <= max_steps; ++t.steps) {
+    if (x.squaredNorm() < radius2) {
+      t.reached = true;
+      break;
+    }
+    const auto ev = evaluate_centred(view, x.data());
+    if (ev.status != Status::kOk) break;
+    if (!first && ev.in_domain != inside) ++t.domain_switches;
+    inside = ev.in_domain;
+    first = false;
+    x += settings.dt_s * ev.velocity;
+  }
+  t.end = std::move(x);
+  return t;
+}
+
+// Lowers `value` to `candidate` if that is smaller.
+void lower_to(std::atomic<size_t>& value, size_t candidate) {
+  size_t now = value.load();
+  while (candidate < now && !value.compare_exchange_weak(now, candidate)) {
+  }
+}
+
+// The trajectories are independent: worker threads take the starts in order. With
+// stop_at_failure, no start after the first failing one found so far is integrated; every start
+// before the first failure is, so the result does not depend on the threads.
+std::vector<Trajectory> integrate_all(const model::PackedView& view,
+                                      const std::vector<Eigen::VectorXd>& starts,
+                                      const IntegrationSettings& settings, bool stop_at_failure,
+                                      size_t& first_failure) {
+  std::vector<Trajectory> runs(starts.size());
+  std::atomic<size_t> next{0}, failure{starts.size()};
+  const auto work = [&] {
+    for (size_t i = next++; i < starts.size(); i = next++) {
+      if (stop_at_failure && i > failure.load()) return;
+      runs[i] = integrate(view, starts[i], settings);
+      if (!runs[i].reached) lower_to(failure, i);
+    }
+  };
+  constexpr size_t kStartsPerThread = 16;  // below that, a thread costs more than it saves
+  const size_t wanted = settings.threads > 0 ? static_cast<size_t>(settings.threads)
+                                             : std::max(1u, std::thread::hardware_concurrency());
+  const size_t threads = std::min(wanted, 1 + starts.size() / kStartsPerThread);
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  first_failure = failure.load();
+  return runs;
+}
+
+}  // namespace
+
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,
                            const IntegrationSettings& settings, bool stop_at_failure) {
   ConvergenceResult result;
   result.starts = static_cast<int>(starts.size());
   result.dt_s = settings.dt_s;
-  const model::PackedView view = model.view();
-  const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
-  const double radius2 = settings.radius * settings.radius;
-  for (const Eigen::VectorXd& start : starts) {
-    Eigen::VectorXd x = start;
-    bool inside = true;
-    bool first = true;
-    bool reached = false;
-    long step = 0;
-    for (; step <= max_steps; ++step) {
-      if (x.squaredNorm() < radius2) {
-        reached = true;
-        break;
-      }
-      const auto ev = evaluate_centred(view, x.data());
-      if (ev.status != Status::kOk) break;
-      if (!first && ev.in_domain != inside) ++result.domain_switches;
-      inside = ev.in_domain;
-      first = false;
-      x += settings.dt_s * ev.velocity;
-    }
-    if (reached) {
+  size_t first_failure = 0;
+  const std::vector<Trajectory> runs =
+      integrate_all(model.view(), starts, settings, stop_at_failure, first_failure);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (stop_at_failure && i > first_failure) break;
+    const Trajectory& t = runs[i];
+    result.domain_switches += t.domain_switches;
+    if (t.reached) {
       ++result.converged;
-      result.slowest_s = std::max(result.slowest_s, static_cast<double>(step) * settings.dt_s);
+      result.slowest_s = std::max(result.slowest_s, static_cast<double>(t.steps) * settings.dt_s);
     } else {
-      result.failed.push_back(start);
-      result.failed_ends.push_back(x);
-      if (stop_at_failure) break;
+      result.failed.push_back(starts[i]);
+      result.failed_ends.push_back(t.end);
     }
   }
   return result;

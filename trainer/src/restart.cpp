@@ -91,14 +91,15 @@ bool Restart::acceptable(const Mixture& model, ConvergenceResult& convergence) {
 
 // Both final checks are functions of the model alone (the starts and the acceptance set never
 // change), and a model is identified by its Gaussians' sample ranges: the verdicts are kept, so
-// that the states the binary search of backtrack() visits again are not simulated again.
+// that the states the binary search of backtrack() visits again are not simulated again. Only
+// whether every start converges matters: the check stops at the first that does not.
 ConvergenceResult Restart::converge(const Mixture& model) {
   const std::vector<int> key = ranges(model);
   auto it = converged_.find(key);
   if (it == converged_.end()) {
     it = converged_
-             .emplace(key,
-                      simulate(model, checks_.starts, integration_settings(model, demos_, params_)))
+             .emplace(key, simulate(model, checks_.starts,
+                                    integration_settings(model, demos_, params_), true))
              .first;
   }
   return it->second;

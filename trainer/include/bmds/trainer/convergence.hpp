@@ -27,6 +27,7 @@ struct IntegrationSettings {
   double dt_s = 0.0;        ///< Euler step
   double max_time_s = 0.0;  ///< give up after this
   double radius = 0.0;      ///< success: |xi - target| < radius
+  int threads = 0;          ///< threads that integrate the starts; 0: one per core
 };
 
 /// A step size that keeps Euler stable on the fallback A^1 xi (every eigenvalue lambda needs
@@ -49,8 +50,9 @@ std::vector<Eigen::VectorXd> convergence_starts(const PreprocessedDemos& demos,
 std::vector<Eigen::VectorXd> domain_starts(const Mixture& model, const Eigen::MatrixXd& points,
                                            int count);
 
-/// Integrates from every start (target-centred). Stops a trajectory when it reaches the ball;
-/// with stop_at_failure, stops at the first start that does not (then starts counts them all).
+/// Integrates from every start (target-centred), on settings.threads threads (the result does
+/// not depend on their number). Stops a trajectory when it reaches the ball; with stop_at_failure,
+/// stops at the first start that does not (then starts counts them all).
 ConvergenceResult simulate(const Mixture& model, const std::vector<Eigen::VectorXd>& starts,
                            const IntegrationSettings& settings, bool stop_at_failure = false);
 
