@@ -107,12 +107,16 @@ struct Trajectory {
   Eigen::VectorXd end;
 };
 
+// Explicit Euler from `start` until the ball. A step that leaves the state unchanged (an
+// equilibrium the iteration reached exactly) repeats forever: the trajectory fails there.
 Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start,
                      const IntegrationSettings& settings) {
   const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
   const double radius2 = settings.radius * settings.radius;
   Trajectory t;
-  Eigen::VectorXd x = start;
+  t.end = start;
+  Eigen::VectorXd& x = t.end;
+  Eigen::VectorXd previous = start;
   bool inside = true;
   bool first = true;
   for (; t.steps <= max_steps; ++t.steps) {
@@ -125,9 +129,10 @@ Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start
     if (!first && ev.in_domain != inside) ++t.domain_switches;
     inside = ev.in_domain;
     first = false;
+    previous = x;
     x += settings.dt_s * ev.velocity;
+    if (x == previous) break;
   }
-  t.end = std::move(x);
   return t;
 }
 
@@ -154,10 +159,10 @@ std::vector<Trajectory> integrate_all(const model::PackedView& view,
       if (!runs[i].reached) lower_to(failure, i);
     }
   };
-  constexpr size_t kStartsPerThread = 16;  // below that, a thread costs more than it saves
+  // A trajectory takes thousands of steps, far more than starting a thread costs.
   const size_t wanted = settings.threads > 0 ? static_cast<size_t>(settings.threads)
                                              : std::max(1u, std::thread::hardware_concurrency());
-  const size_t threads = std::min(wanted, 1 + starts.size() / kStartsPerThread);
+  const size_t threads = std::min(wanted, starts.size());
   std::vector<std::thread> pool;
   for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
