@@ -16,6 +16,7 @@
 
 #include "bmds/codegen/float_literal.hpp"
 #include "bmds/codegen/generate_header.hpp"
+#include "bmds/model/field_digest.hpp"
 #include "bmds/model/input_error.hpp"
 #include "bmds/model/packed_model.hpp"
 #include "bmds/model/sha256.hpp"
@@ -284,4 +285,30 @@ TEST_CASE("validation accepts the chain fixtures and refuses each kind of bad mo
   CHECK(report.sampled_summary.empty());
   CHECK(report.certificate_problem.empty());
   expect_refused(unstable, "gaussians", "condition (b)");
+}
+
+TEST_CASE("validation judges (b) where the certificate states it: D's core, bound by the digest") {
+  const auto trained = bmds::model::read_model_file(data_path("example_tree.json"));
+  REQUIRE(bmds::model::certified_core_ratio(trained) == 2.0);  // b_core 1, alpha 0.5: 2-D
+  bmds::model::ValidationOptions report_only;
+  report_only.require_certificate = false;
+  const auto core = bmds::model::validate_model(trained, "tree.json", report_only);
+  CHECK(core.rim_skipped > 0);
+  CHECK(core.condition_b_failures == 0);
+  CHECK(core.certificate_problem.empty());
+  // The control: the same model certified everywhere in D (no ratio, digest recomputed) is
+  // judged on its rim too, where it was never required to satisfy (b).
+  auto everywhere = trained;
+  everywhere.report["certificate"].erase("b_core_ratio");
+  everywhere.report["certificate"]["field_sha256"] = bmds::model::field_digest(everywhere);
+  const auto whole = bmds::model::validate_model(everywhere, "tree.json", report_only);
+  CHECK(whole.rim_skipped == 0);
+  CHECK(whole.condition_b_points > core.condition_b_points);
+  CHECK(whole.condition_b_failures > 0);
+  // A widened rim is an edit of the certificate: it no longer binds this model.
+  auto widened = trained;
+  widened.report["certificate"]["b_core_ratio"] = 1e6;
+  const auto edited = bmds::model::validate_model(widened, "tree.json", report_only);
+  CHECK(edited.certificate_field == "report.certificate.field_sha256");
+  CHECK(edited.rim_skipped == 0);
 }

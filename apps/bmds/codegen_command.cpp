@@ -60,7 +60,8 @@ int run_codegen(const CodegenArgs& args) {
     std::cerr << "sampled checks: (b) failed at " << report.condition_b_failures << " of "
               << report.condition_b_points << " points, (c) at " << report.condition_c_failures
               << " of " << report.condition_c_points << ", " << report.boundary_band_skipped
-              << " points on a boundary band skipped\n";
+              << " points on a boundary band skipped, " << report.rim_skipped
+              << " in D's rim (no (b) stated there)\n";
   }
   return 0;
 }

@@ -51,6 +51,19 @@ bool wanted(const BenchmarkOptions& o, const std::string& method) {
   return false;
 }
 
+// BM's model file (OUT/folder/shape.json), for `bmds verify` and `bmds codegen`.
+void write_bm_model(const std::vector<Fitted>& fitted, const BenchmarkOptions& o,
+                    const std::string& folder, const std::string& shape) {
+  if (o.out_dir.empty()) return;
+  for (const Fitted& f : fitted) {
+    if (const auto* bm = dynamic_cast<const BmModel*>(f.model.get())) {
+      const auto dir = std::filesystem::path(o.out_dir) / folder;
+      std::filesystem::create_directories(dir);
+      model::write_model_file((dir / (shape + ".json")).string(), bm->file());
+    }
+  }
+}
+
 // Fits in dependency order: BM gives GMR-EM its K, LWPR gives DMP its number of basis functions
 // (as the paper did). Returned in table order.
 std::vector<Fitted> fit_all(const trainer::Demonstrations& train, const BenchmarkOptions& o,
@@ -248,15 +261,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
     // Paper protocol: all demos.
     {
       std::vector<Fitted> fitted = fit_all(demos, o, shape + ", paper", result.notes);
-      if (!o.out_dir.empty()) {  // BM's model files, for `bmds verify` and `bmds codegen`
-        for (const Fitted& f : fitted) {
-          if (const auto* bm = dynamic_cast<const BmModel*>(f.model.get())) {
-            const auto models = std::filesystem::path(o.out_dir) / "models";
-            std::filesystem::create_directories(models);
-            model::write_model_file((models / (shape + ".json")).string(), bm->file());
-          }
-        }
-      }
+      write_bm_model(fitted, o, "models", shape);
       const Eigen::VectorXd target = mean_end_point(demos);
       const Eigen::MatrixXd vel = concat_vel(demos);
       for (const Fitted& f : fitted) {
@@ -327,6 +332,7 @@ BenchmarkResult run_benchmark(const BenchmarkOptions& o) {
       const Eigen::VectorXd target = mean_end_point(train);
       const Box train_box = demos_box(train);
       std::vector<Fitted> fitted = fit_all(train, o, shape + ", train/test", result.notes);
+      write_bm_model(fitted, o, "models/train-test", shape);
       for (const Fitted& f : fitted) {
         BenchmarkRow row;
         row.protocol = "train/test";

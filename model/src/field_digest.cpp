@@ -1,5 +1,6 @@
 #include "bmds/model/field_digest.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -41,6 +42,14 @@ class Words {
 
 }  // namespace
 
+double certified_core_ratio(const ModelFile& model) {
+  if (!model.report.is_object() || !model.report.contains("certificate")) return 0;
+  const nlohmann::json& c = model.report["certificate"];
+  if (!c.is_object() || !c.contains("b_core_ratio") || !c["b_core_ratio"].is_number()) return 0;
+  const double ratio = c["b_core_ratio"].get<double>();
+  return std::isfinite(ratio) && ratio > 0 ? ratio : 0;
+}
+
 std::string field_digest(const ModelFile& model) {
   Words w;
   w.integer(model.dim);
@@ -57,6 +66,8 @@ std::string field_digest(const ModelFile& model) {
   }
   w.integer(static_cast<std::int64_t>(model.parents.size()));
   for (int parent : model.parents) w.integer(parent);
+  // Where the certificate states (b) (absent: everywhere in D, the digest of older files).
+  if (const double ratio = certified_core_ratio(model); ratio > 0) w.number(ratio);
   w.integer(static_cast<std::int64_t>(model.gaussians.size()));
   for (const GaussianRecord& g : model.gaussians) {
     w.numbers(g.mu);

@@ -48,6 +48,7 @@ struct Sampler {
   std::mt19937_64 rng;
   ValidationReport report;
   int failures_b = 0, failures_c = 0;
+  double log_core_ratio = 0;  ///< (b) is checked where log p >= log delta + this
   std::string first_failure;
 
   // log_n: log N_k(x) for every k (log_densities).
@@ -96,13 +97,18 @@ struct Sampler {
     first_failure = out.str();
   }
 
-  // (b) as the trainer reads it (condition_b.hpp), on a sampled point of D.
+  // (b) as the trainer reads it (condition_b.hpp), on a sampled point of D's core.
   void check_b(const double* x) {
     const int d = view.dim;
     const auto e = evaluate_centred(view, x);
     if (e.status != Status::kOk || !e.in_domain) return;
     double log_n[kPackedMaxK];
     log_densities(x, log_n);
+    const double log_delta = view.log_delta_k - std::log(static_cast<double>(view.num_gaussians));
+    if (log_mixture_density(log_n, view.num_gaussians) < log_delta + log_core_ratio) {
+      ++report.rim_skipped;
+      return;
+    }
     if (on_boundary(x, log_n, e)) {
       ++report.boundary_band_skipped;
       return;
@@ -188,6 +194,7 @@ bool exceeds_tolerance(int failures, int points) {
 
 struct CertificateProblem {
   std::string field, problem;  // empty problem: none
+  bool bound = false;          ///< it holds and its digest is this model's
 };
 
 // The certificate the training report states (report.certificate, docs/model-format.md): that
@@ -214,7 +221,7 @@ CertificateProblem stated_certificate(const ModelFile& model, const std::string&
             "the certificate was issued for another field: the model's numbers were changed "
             "after training"};
   }
-  return {};
+  return {"", "", true};
 }
 
 }  // namespace
@@ -317,7 +324,11 @@ ValidationReport validate_model(const ModelFile& model, const std::string& file,
     }
   }
 
-  Sampler sampler{model, view, std::mt19937_64(options.seed), {}, 0, 0, {}};
+  Sampler sampler{model, view, std::mt19937_64(options.seed), {}, 0, 0, 0, {}};
+  // A certificate bound to this field (its digest covers the ratio) states (b) in D's core.
+  if (stated.problem.empty() && stated.bound) {
+    sampler.log_core_ratio = std::log(std::max(1.0, certified_core_ratio(model)));
+  }
   sample_conditions(model, options, sampler);
   ValidationReport& report = sampler.report;
   if (options.strict && !report.sampled_summary.empty())

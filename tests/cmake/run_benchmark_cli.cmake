@@ -140,7 +140,7 @@ foreach(shape IN LISTS SHAPES)
 endforeach()
 
 # Figures per shape and the overview, PNG and SVG, not empty (an empty 720x400 PNG canvas
-# compresses to far less than 5 kB); BM's model files.
+# compresses to far less than 5 kB); BM's model files of both protocols.
 function(check_file name min_bytes)
   set(path "${WORK}/out/${name}")
   if(NOT EXISTS "${path}")
@@ -155,6 +155,7 @@ foreach(shape IN LISTS SHAPES)
   check_file("plots/${shape}.png" 5000)
   check_file("plots/${shape}.svg" 5000)
   check_file("models/${shape}.json" 500)
+  check_file("models/train-test/${shape}.json" 500)
 endforeach()
 check_file(plots/overview_BM.png 5000)
 check_file(plots/overview_BM.svg 5000)

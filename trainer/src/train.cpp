@@ -227,6 +227,9 @@ model::ModelFile model_file(const PreprocessedDemos& pre, const Mixture& final_m
   file.parents = final_model.parents;
   file.field = final_model.packed.field;
   record_training(report, file);
+  // Where (b) was required: D's core, p >= b_core x min p = (b_core / alpha) x delta.
+  file.report["certificate"]["b_core_ratio"] =
+      report.parameters.b_core.value_or(file.alpha) / file.alpha;
   // Binds the certificate to these numbers: an edited model is no longer certified.
   file.report["certificate"]["field_sha256"] = model::field_digest(file);
   return file;

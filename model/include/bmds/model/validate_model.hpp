@@ -25,9 +25,12 @@ struct ValidationReport {
   int condition_b_points = 0;     ///< sampled points in D on which (b) was evaluated
   int condition_c_points = 0;     ///< plane points on which (c) was evaluated
   int boundary_band_skipped = 0;  ///< points too close to a region boundary to judge
-  int condition_b_failures = 0;   ///< sampled points where (b) fails
-  int condition_c_failures = 0;   ///< plane points where (c) fails
-  std::string sampled_summary;    ///< the first failure and the counts; empty when none failed
+  /// Points of D's rim, where the certificate does not state (b) (report.certificate's
+  /// b_core_ratio, bound by its digest): not judged.
+  int rim_skipped = 0;
+  int condition_b_failures = 0;  ///< sampled points where (b) fails
+  int condition_c_failures = 0;  ///< plane points where (c) fails
+  std::string sampled_summary;   ///< the first failure and the counts; empty when none failed
   /// Why the model's stability certificate does not hold, empty when it does: the training
   /// report says it does not or was issued for other numbers, (a) or (e) fails, or more than 1%
   /// of the sampled points fail (b) or (c) (the trainer's tolerance for (b)).
