@@ -30,6 +30,14 @@ PackedView PackedModel::view() const {
                     field.descent_radius};
 }
 
+std::vector<int> PackedModel::children(int k) const {
+  std::vector<int> out;
+  for (int c = first_child[static_cast<size_t>(k)]; c >= 0;
+       c = next_sibling[static_cast<size_t>(c)])
+    out.push_back(c);
+  return out;
+}
+
 namespace {
 
 // parent[k] < k for every k >= 1 and parent[0] = -1: a tree rooted at G^1 whose Gaussians are

@@ -34,10 +34,6 @@ ChainLayout one_chain(int num_demos, int num_samples) {
   return ChainLayout{num_samples, {all}};
 }
 
-ChainLayout chains_of(const std::vector<std::vector<int>>& groups, int num_samples) {
-  return ChainLayout{num_samples, groups};
-}
-
 bool without_demo(const ChainLayout& layout, int left_out, ChainLayout& out) {
   out = ChainLayout{layout.num_samples, {}};
   for (const std::vector<int>& chain : layout.chains) {

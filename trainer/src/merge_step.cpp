@@ -52,14 +52,10 @@ namespace {
 // The Gaussians a merge into G^i changes the subregions of: G^i, its parent and its children
 // (for a chain: i - 1, i, i + 1).
 MergeScope merge_scope(const Mixture& model, int i) {
-  MergeScope scope;
-  const model::PackedModel& p = model.packed;
-  if (p.parent[static_cast<size_t>(i)] >= 0)
-    scope.gaussians.push_back(p.parent[static_cast<size_t>(i)]);
+  MergeScope scope{model.packed.children(i)};
   scope.gaussians.push_back(i);
-  for (int c = p.first_child[static_cast<size_t>(i)]; c >= 0;
-       c = p.next_sibling[static_cast<size_t>(c)])
-    scope.gaussians.push_back(c);
+  const int up = model.packed.parent[static_cast<size_t>(i)];
+  if (up >= 0) scope.gaussians.push_back(up);
   std::sort(scope.gaussians.begin(), scope.gaussians.end());
   return scope;
 }

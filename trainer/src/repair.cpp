@@ -12,10 +12,7 @@ namespace {
 // is driven by G^(k+1) and G^(k+2), Omega^K by G^K alone).
 void add_region(const Mixture& model, int k, std::set<int>& out) {
   out.insert(k);
-  const model::PackedModel& p = model.packed;
-  for (int c = p.first_child[static_cast<size_t>(k)]; c >= 0;
-       c = p.next_sibling[static_cast<size_t>(c)])
-    out.insert(c);
+  for (int c : model.packed.children(k)) out.insert(c);
 }
 
 int nearest_at(const Mixture& model, const Eigen::VectorXd& x) {

@@ -51,7 +51,7 @@ ChainLayout pattern_layout(const AlignedDemos& aligned, const TrainParameters& p
     }
     progress(os.str() + "; one chain of Gaussians each, from G^1");
   }
-  return chains_of(groups, aligned.num_samples);
+  return ChainLayout{aligned.num_samples, groups};
 }
 
 // The check set, drawn once from the initial model (the initial model must pass it), and the

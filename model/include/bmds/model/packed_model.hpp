@@ -30,6 +30,8 @@ struct PackedModel {
 
   /// A view over this storage; valid while *this lives and is not modified.
   PackedView view() const;
+  /// The Gaussians whose parent is G^k (0-based), in the tree's sibling order.
+  std::vector<int> children(int k) const;
 };
 
 /// Packs Gaussians (G^1 first) with the domain threshold delta, the field's form and the tree

@@ -36,9 +36,6 @@ struct ChainLayout {
 /// Every demo on one chain.
 ChainLayout one_chain(int num_demos, int num_samples);
 
-/// One chain per group of demos (0-based), in the order given.
-ChainLayout chains_of(const std::vector<std::vector<int>>& groups, int num_samples);
-
 /// The layout without demo `left_out`, the demos after it renumbered; false when its chain
 /// would be left with no demo.
 bool without_demo(const ChainLayout& layout, int left_out, ChainLayout& out);
