@@ -1,7 +1,6 @@
 // `bmds train INPUT... -o model.json`: Algorithm 1 on demonstrations from .mat/.csv files.
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "bmds/model/atomic_write.hpp"
 #include "bmds/model/input_error.hpp"
@@ -10,6 +9,7 @@
 #include "bmds/model/sha256.hpp"
 #include "bmds/trainer/input_limits.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
+#include "bmds/trainer/patterns.hpp"
 #include "bmds/trainer/train.hpp"
 #include "commands.hpp"
 #include "train_options.hpp"
@@ -38,24 +38,13 @@ nlohmann::json describe_input(const std::vector<std::string>& paths) {
   return {{"files", files}, {"sha256", hash.hex_digest()}};
 }
 
-// "{1,2,3} {4,5}": the pattern groups, one chain of the model each.
-std::string groups(const std::vector<std::vector<int>>& patterns) {
-  std::ostringstream os;
-  for (size_t g = 0; g < patterns.size(); ++g) {
-    os << (g ? " {" : "{");
-    for (size_t i = 0; i < patterns[g].size(); ++i) os << (i ? "," : "") << patterns[g][i];
-    os << "}";
-  }
-  return os.str();
-}
-
 void print_summary(const trainer::TrainingResult& result, const std::string& output) {
   const trainer::TrainingReport& r = result.report;
   const trainer::CheckCounts& v = r.validation.counts;
   const trainer::RejectionCounts& rej = r.merges.rejections;
   std::cout << std::setprecision(4) << "bmds train: wrote " << output << "\n"
             << "  K = " << r.K << " Gaussians (initial " << r.K_initial << ")\n"
-            << (r.patterns.size() > 1 ? "  patterns: " + groups(r.patterns) +
+            << (r.patterns.size() > 1 ? "  patterns: " + trainer::describe_groups(r.patterns) +
                                             " (one chain of Gaussians each, from G^1)\n"
                                       : std::string())
             << "  e_bar = " << r.e_bar << " (mean of square roots; literal form " << r.e_bar_literal

@@ -1,6 +1,7 @@
 #include "bmds/trainer/patterns.hpp"
 
 #include <numeric>
+#include <sstream>
 
 namespace bmds::trainer {
 
@@ -50,6 +51,16 @@ std::vector<std::vector<int>> pattern_groups(const Eigen::MatrixXd& similarity, 
     out[static_cast<size_t>(index_of[static_cast<size_t>(r)])].push_back(i);
   }
   return out;
+}
+
+std::string describe_groups(const std::vector<std::vector<int>>& groups) {
+  std::ostringstream os;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    os << (g ? " {" : "{");
+    for (size_t i = 0; i < groups[g].size(); ++i) os << (i ? "," : "") << groups[g][i];
+    os << "}";
+  }
+  return os.str();
 }
 
 }  // namespace bmds::trainer

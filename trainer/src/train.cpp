@@ -43,13 +43,9 @@ ChainLayout pattern_layout(const AlignedDemos& aligned, const TrainParameters& p
   if (groups.size() > 1 && progress) {
     std::ostringstream os;
     os << groups.size() << " patterns (mean velocity cosine below " << params.pattern_similarity
-       << " between them):";
-    for (const auto& g : patterns) {
-      os << " {";
-      for (size_t i = 0; i < g.size(); ++i) os << (i ? "," : "") << g[i];
-      os << "}";
-    }
-    progress(os.str() + "; one chain of Gaussians each, from G^1");
+       << " between them): " << describe_groups(patterns) << "; one chain of Gaussians each, "
+       << "from G^1";
+    progress(os.str());
   }
   return ChainLayout{aligned.num_samples, groups};
 }
