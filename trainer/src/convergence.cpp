@@ -109,14 +109,13 @@ struct Trajectory {
 
 // Explicit Euler from `start` until the ball. A step that leaves the state unchanged (an
 // equilibrium the iteration reached exactly) repeats forever: the trajectory fails there.
-Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start,
-                     const IntegrationSettings& settings) {
+template <typename View>
+Trajectory integrate_in(const View& view, const Eigen::VectorXd& start,
+                        const IntegrationSettings& settings) {
   const long max_steps = static_cast<long>(std::ceil(settings.max_time_s / settings.dt_s));
   const double radius2 = settings.radius * settings.radius;
   Trajectory t;
-  t.end = start;
-  Eigen::VectorXd& x = t.end;
-  Eigen::VectorXd previous = start;
+  StateVector<double, View::Dim> x = start, previous = start;
   bool inside = true;
   bool first = true;
   for (; t.steps <= max_steps; ++t.steps) {
@@ -133,7 +132,17 @@ Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start
     x += settings.dt_s * ev.velocity;
     if (x == previous) break;
   }
+  t.end = x;
   return t;
+}
+
+// In 2-D (the handwriting shapes, where training spends its time) through the evaluator at that
+// compile-time dimension: the same loops in the same order, so the same bits, unrolled.
+Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start,
+                     const IntegrationSettings& settings) {
+  using Planar = ModelView<double, 2, model::kPackedMaxK>;
+  if (view.dim == 2) return integrate_in(view_as<Planar>(view), start, settings);
+  return integrate_in(view, start, settings);
 }
 
 // Lowers `value` to `candidate` if that is smaller.
