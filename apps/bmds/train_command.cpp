@@ -51,7 +51,7 @@ void print_summary(const trainer::TrainingResult& result, const std::string& out
             << "), e_max = " << r.e_max << ", initial " << r.e_bar_initial << "\n"
             << "  merges: " << r.merges.accepted << " accepted of " << r.merges.attempts
             << " attempts; rejected by accuracy " << rej.accuracy << ", (b) " << rej.b << ", (c) "
-            << rej.c << ", (d2) " << rej.d2 << "\n"
+            << rej.c << ", (d2) " << rej.d2 << ", convergence " << rej.convergence << "\n"
             << "  validation on " << r.validation.points << " fresh points: (a) "
             << (r.validation.a ? "holds" : "FAILS") << ", (b) " << v.b.failed << " failed of "
             << v.b.checked << " (" << r.validation.b_rim_points

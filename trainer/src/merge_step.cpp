@@ -26,18 +26,22 @@ void count_rejection(Verdict verdict, RejectionCounts& counts) {
     case Verdict::kE:
       ++counts.e;
       break;
+    case Verdict::kConvergence:
+      ++counts.convergence;
+      break;
   }
 }
 
 MergeStep::MergeStep(MixtureBuilder& builder, StabilityChecker& checker,
                      const PreprocessedDemos& demos, const TrainParameters& params, double e_max,
-                     long allowed_d2)
+                     long allowed_d2, const std::vector<Eigen::VectorXd>& failed_starts)
     : builder_(builder),
       checker_(checker),
       demos_(demos),
       params_(params),
       e_max_(e_max),
-      allowed_d2_(allowed_d2) {}
+      allowed_d2_(allowed_d2),
+      failed_starts_(failed_starts) {}
 
 Verdict MergeStep::try_merge(const MergeState& now, int i, MergeState& next, Accuracy& error) {
   next.model = builder_.merge(now.model, i);
@@ -62,6 +66,18 @@ MergeScope merge_scope(const Mixture& model, int i) {
 
 }  // namespace
 
+// The checks of the whole field: (d2) on D's edge, or the band, and the trajectories from the
+// starts where the final convergence check failed before: that failure is then found at the merge
+// that causes it, not by undoing merges at the end.
+Verdict MergeStep::check_whole_field(const Mixture& model, EdgeVerdicts& edge) const {
+  const IntegrationSettings integration = integration_settings(model, demos_, params_);
+  StabilityResult r;
+  checker_.check_edge_or_band(model, edge, 6, integration, r);
+  if (r.d2.failed > allowed_d2_) return Verdict::kD2;
+  if (!simulate(model, failed_starts_, integration, true).all()) return Verdict::kConvergence;
+  return Verdict::kAccepted;
+}
+
 Verdict MergeStep::check(const MergeState& now, int i, MergeState& next) {
   const MergeScope scope = merge_scope(next.model, i);
   std::vector<int> planes;  // G^1 has none
@@ -70,7 +86,7 @@ Verdict MergeStep::check(const MergeState& now, int i, MergeState& next) {
   }
   // (b) may fail at no more check points than before the merge.
   const long budget = now.mesh.failed_count;
-  StabilityResult r =
+  const StabilityResult r =
       checker_.check_core(next.model, planes, true, budget, &now.mesh, &scope, &next.mesh);
   if (!r.core_passed(budget)) {
     if (!r.e_holds) return Verdict::kE;
@@ -79,9 +95,7 @@ Verdict MergeStep::check(const MergeState& now, int i, MergeState& next) {
     return Verdict::kC;
   }
   next.edge = now.edge;  // warm start of the projection
-  checker_.check_edge_or_band(next.model, next.edge, 6,
-                              integration_settings(next.model, demos_, params_), r);
-  return r.d2.failed > allowed_d2_ ? Verdict::kD2 : Verdict::kAccepted;
+  return check_whole_field(next.model, next.edge);
 }
 
 }  // namespace bmds::trainer

@@ -27,7 +27,8 @@ Restart::Restart(MixtureBuilder& builder, TrainingChecks& checks, const InitialM
       demos_(demos),
       params_(params),
       progress_(progress),
-      step_(builder, checks.check, demos, params, initial.e_max, initial.checks.d2.failed) {}
+      step_(builder, checks.check, demos, params, initial.e_max, initial.checks.d2.failed,
+            checks.failed_starts) {}
 
 RestartOutcome Restart::run(int restart) {
   Random rng(Random::mix(params_.seed) + static_cast<std::uint64_t>(restart));
@@ -82,11 +83,14 @@ void Restart::merge_all(int restart, Random& rng, std::vector<MergeState>& histo
   }
 }
 
-// The sampled checks are not a proof: a restart's model must also converge from every start
-// and pass (a), (b), (c), (e) on the acceptance set.
+// The sampled checks are not a proof: a restart's model must also pass (a), (b), (c), (e) on the
+// acceptance set and converge from every start. The acceptance set goes first: it is the cheaper
+// of the two, and `convergence` stays empty (all() holds) when it fails.
 bool Restart::acceptable(const Mixture& model, ConvergenceResult& convergence) {
+  convergence = ConvergenceResult{};
+  if (!passes_acceptance_set(model)) return false;
   convergence = converge(model);
-  return convergence.all() && passes_acceptance_set(model);
+  return convergence.all();
 }
 
 // Both final checks are functions of the model alone (the starts and the acceptance set never
@@ -125,37 +129,48 @@ std::vector<int> Restart::ranges(const Mixture& model) {
   return key;
 }
 
-// Undoes the merges after the last acceptable state, forbids the one that broke it, and adds
-// the acceptance set's (b) violations to the check set, and for the smooth field its (c)
-// violations to the plane points, so that later merges are checked there too (else the same
-// kind of merge fails again at the end).
+// Undoes the merges after the last acceptable state and forbids the one that broke it. What the
+// final check found joins the merge checks, so that later merges are checked there too (else the
+// same kind of merge fails again at the end); a binary search of these cheap checks then finds
+// the last state that passes them (later states build on earlier ones), and the final check
+// confirms it, or adds what it finds there and the search goes on below it.
 void Restart::backtrack(std::vector<MergeState>& history, Tried& tried, RestartOutcome& run) {
-  const Eigen::MatrixXd missed = run.convergence.all()
-                                     ? checks_.acceptance.failing_points(history.back().model)
-                                     : Eigen::MatrixXd(demos_.dim, 0);
-  const bool smooth = initial_.model.packed.field.smooth;
-  const std::vector<Eigen::VectorXd> missed_on_planes =
-      smooth ? checks_.acceptance.failing_plane_points(history.back().model)
-             : std::vector<Eigen::VectorXd>{};
-  // Binary search: later states build on earlier ones. acceptable()'s verdict, with the
-  // cheaper acceptance set first.
-  size_t good = 0, bad = history.size() - 1;
-  while (bad - good > 1) {
-    const size_t mid = (good + bad) / 2;
-    const Mixture& model = history[mid].model;
-    (passes_acceptance_set(model) && converge(model).all() ? good : bad) = mid;
-  }
+  size_t good = history.size() - 1;
+  do {
+    add_final_failures(history[good].model, run.convergence);
+    size_t bad = good;
+    good = 0;
+    while (bad - good > 1) {
+      const size_t mid = (good + bad) / 2;
+      (passes_merge_checks(history[mid].model) ? good : bad) = mid;
+    }
+  } while (!acceptable(history[good].model, run.convergence) && good > 0);
   tried.insert(history[good + 1].key);
   run.merges.backtracked += static_cast<int>(history.size() - 1 - good);
   history.resize(good + 1);
-  // The search assumes that a state fails when an earlier one does; if not, walk back.
-  while (!acceptable(history.back().model, run.convergence) && history.size() > 1) {
-    history.pop_back();
-    ++run.merges.backtracked;
-  }
-  if (missed.cols() > 0) checks_.add_check_points(missed, initial_.model);
-  checks_.check.add_plane_points(missed_on_planes);
   history.back().mesh = full_mesh(history.back().model);
+}
+
+// A failed start joins the starts every merge converges from; the acceptance set's (b)
+// violations join the check set, and for the smooth field its (c) violations the plane points.
+void Restart::add_final_failures(const Mixture& model, const ConvergenceResult& convergence) {
+  if (!convergence.all()) {
+    checks_.failed_starts.push_back(convergence.failed.front());
+  } else {
+    const Eigen::MatrixXd missed = checks_.acceptance.failing_points(model);
+    if (missed.cols() > 0) checks_.add_check_points(missed, initial_.model);
+  }
+  if (initial_.model.packed.field.smooth)
+    checks_.check.add_plane_points(checks_.acceptance.failing_plane_points(model));
+}
+
+// The merge checks as they stand, on a whole model: (a), (b), (c), (e) on the check set with the
+// initial model's (b) budget, and the failed starts. Cheap next to the final check.
+bool Restart::passes_merge_checks(const Mixture& model) {
+  const long budget = checks_.initial_mesh.failed_count;
+  return checks_.check.check_core(model, {}, true, budget).core_passed(budget) &&
+         simulate(model, checks_.failed_starts, integration_settings(model, demos_, params_), true)
+             .all();
 }
 
 void TrainingChecks::add_check_points(const Eigen::MatrixXd& points, const Mixture& initial) {

@@ -59,11 +59,14 @@ TrainingChecks make_checks(MixtureBuilder& builder, InitialModel& initial,
   StabilityChecker check =
       checked_initial_model(builder, pre, aligned, params, initial, repair, warnings, progress);
   TrainingChecks checks{
-      std::move(check), initial.mesh,
+      std::move(check),
+      initial.mesh,
       StabilityChecker(make_check_set(initial.model, pre, aligned, params, params.seed + 1000003,
                                       params.validation_points, true),
                        params, pre.diag, pre.v_max),
-      0, convergence_starts(pre, params, kStartsSeed + params.seed)};
+      0,
+      convergence_starts(pre, params, kStartsSeed + params.seed),
+      {}};
   checks.acceptance_budget = checks.acceptance.check_core(initial.model, {}, false).b.failed;
   return checks;
 }

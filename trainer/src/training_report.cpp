@@ -20,7 +20,9 @@ json count_json(const ConditionCount& c) {
 }
 
 json rejections_json(const RejectionCounts& r) {
-  return {{"accuracy", r.accuracy}, {"a", r.a}, {"b", r.b}, {"c", r.c}, {"d2", r.d2}, {"e", r.e}};
+  return {
+      {"accuracy", r.accuracy},      {"a", r.a}, {"b", r.b}, {"c", r.c}, {"d2", r.d2}, {"e", r.e},
+      {"convergence", r.convergence}};
 }
 
 json restart_json(const RestartReport& r) {

@@ -22,15 +22,18 @@ struct MergeState {
 };
 
 /// The outcome of a candidate merge: accepted, or the first check it failed.
-enum class Verdict { kAccepted, kAccuracy, kA, kB, kC, kD2, kE };
+enum class Verdict { kAccepted, kAccuracy, kA, kB, kC, kD2, kE, kConvergence };
 
 void count_rejection(Verdict verdict, RejectionCounts& counts);
 
 class MergeStep {
  public:
   /// `allowed_d2`: the edge points where the initial model fails (d2); no merge may exceed it.
+  /// `failed_starts`: starts of the convergence check whose trajectory failed for an earlier
+  /// model; every merge must converge from them (the set may grow between merges).
   MergeStep(MixtureBuilder& builder, StabilityChecker& checker, const PreprocessedDemos& demos,
-            const TrainParameters& params, double e_max, long allowed_d2);
+            const TrainParameters& params, double e_max, long allowed_d2,
+            const std::vector<Eigen::VectorXd>& failed_starts);
 
   /// Merges Gaussians i and i+1 of `now`. `next` receives the candidate and its verdicts
   /// (complete only when accepted), `error` its e_bar.
@@ -38,6 +41,7 @@ class MergeStep {
 
  private:
   Verdict check(const MergeState& now, int i, MergeState& next);
+  Verdict check_whole_field(const Mixture& model, EdgeVerdicts& edge) const;
 
   MixtureBuilder& builder_;
   StabilityChecker& checker_;
@@ -45,6 +49,7 @@ class MergeStep {
   const TrainParameters& params_;
   double e_max_;
   long allowed_d2_;
+  const std::vector<Eigen::VectorXd>& failed_starts_;
 };
 
 }  // namespace bmds::trainer

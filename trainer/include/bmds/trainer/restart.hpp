@@ -23,6 +23,8 @@ struct TrainingChecks {
   StabilityChecker acceptance;  ///< a restart's model must pass it
   long acceptance_budget = 0;   ///< the initial model's (b) failures on `acceptance`
   std::vector<Eigen::VectorXd> starts;  ///< of the convergence check (target-centred)
+  std::vector<Eigen::VectorXd>
+      failed_starts;  ///< of `starts`, failed for a model: merges check them
 
   /// Grows `check` by `points` and redoes the initial model's verdicts on it.
   void add_check_points(const Eigen::MatrixXd& points, const Mixture& initial);
@@ -54,6 +56,8 @@ class Restart {
   ConvergenceResult converge(const Mixture& model);
   static std::vector<int> ranges(const Mixture& model);
   void backtrack(std::vector<MergeState>& history, Tried& tried, RestartOutcome& run);
+  void add_final_failures(const Mixture& model, const ConvergenceResult& convergence);
+  bool passes_merge_checks(const Mixture& model);
   MeshVerdicts full_mesh(const Mixture& model);
   std::vector<int> pair_key(const Mixture& model, int i) const;
   void say(const std::string& line) const;

@@ -22,6 +22,7 @@ struct ConditionCount {
 /// Why a candidate merge was rejected: the first check it failed.
 struct RejectionCounts {
   long accuracy = 0, a = 0, b = 0, c = 0, d2 = 0, e = 0;
+  long convergence = 0;  ///< a start whose trajectory failed for an earlier model fails again
 };
 
 /// The merges of one restart.
