@@ -12,10 +12,10 @@
 
 namespace bmds::trainer {
 
-double stable_step(const Mixture& model, double demo_dt_s) {
+double stable_step(const Mixture& model, double cap_s) {
   const Eigen::MatrixXd& a1 = model.gaussians.front().A;
   const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(a1, false).eigenvalues();
-  double dt = demo_dt_s;
+  double dt = cap_s;
   for (Eigen::Index i = 0; i < lambda.size(); ++i) {
     const double re = std::abs(lambda[i].real());
     const double mag2 = std::norm(lambda[i]);
@@ -24,10 +24,16 @@ double stable_step(const Mixture& model, double demo_dt_s) {
   return dt;
 }
 
+double resolving_step(const Mixture& model, double demo_dt_s) {
+  double fastest = 0.0;
+  for (const model::GaussianRecord& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
+  return fastest > 0.0 ? std::max(demo_dt_s, 0.1 / fastest) : demo_dt_s;
+}
+
 IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
                                          const TrainParameters& params) {
   IntegrationSettings s;
-  s.dt_s = stable_step(model, demos.mean_dt);
+  s.dt_s = stable_step(model, resolving_step(model, demos.mean_dt));
   s.max_time_s = 20.0 * demos.max_duration;
   s.radius = params.converge_radius * demos.diag;
   return s;
@@ -136,13 +142,10 @@ Trajectory integrate_in(const View& view, const Eigen::VectorXd& start,
   return t;
 }
 
-// In 2-D (the handwriting shapes, where training spends its time) through the evaluator at that
-// compile-time dimension: the same loops in the same order, so the same bits, unrolled.
 Trajectory integrate(const model::PackedView& view, const Eigen::VectorXd& start,
                      const IntegrationSettings& settings) {
-  using Planar = ModelView<double, 2, model::kPackedMaxK>;
-  if (view.dim == 2) return integrate_in(view_as<Planar>(view), start, settings);
-  return integrate_in(view, start, settings);
+  return model::with_static_dim(view,
+                                [&](const auto& v) { return integrate_in(v, start, settings); });
 }
 
 // Lowers `value` to `candidate` if that is smaller.

@@ -56,7 +56,7 @@ namespace {
 // The Gaussians a merge into G^i changes the subregions of: G^i, its parent and its children
 // (for a chain: i - 1, i, i + 1).
 MergeScope merge_scope(const Mixture& model, int i) {
-  MergeScope scope{model.packed.children(i)};
+  MergeScope scope{model.packed.children(i), i};
   scope.gaussians.push_back(i);
   const int up = model.packed.parent[static_cast<size_t>(i)];
   if (up >= 0) scope.gaussians.push_back(up);

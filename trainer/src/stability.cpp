@@ -33,7 +33,8 @@ double tally(ConditionCount& count, double value, double scale) {
 using Vec = model::PackedState;
 
 // y = W^k v (W lower triangular, row-major), for v = x - mu_x^k or v = f.
-void apply_inv_chol(const model::PackedView& view, int k, const double* v, double* y) {
+template <typename View>
+void apply_inv_chol(const View& view, int k, const double* v, double* y) {
   const int d = view.dim;
   const double* w = view.inv_chol + k * d * d;
   for (int i = 0; i < d; ++i) {
@@ -45,8 +46,9 @@ void apply_inv_chol(const model::PackedView& view, int k, const double* v, doubl
 
 // log N_k for every k at x, log p, and the gradient of log p:
 // sum_k h_k (-(Sxx^k)^-1 (x - mu_x^k)) / sum_k h_k with h_k = N_k / N_max (`weights`).
-double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* log_n,
-                          double* weights, Vec& gradient) {
+template <typename View>
+double log_p_and_gradient(const View& view, const Vec& x, double* log_n, double* weights,
+                          Vec& gradient) {
   const int d = view.dim;
   const int num_k = view.num_gaussians;
   for (int k = 0; k < num_k; ++k) log_n[k] = log_density(view, k, x.data());
@@ -69,6 +71,31 @@ double log_p_and_gradient(const model::PackedView& view, const Vec& x, double* l
   }
   gradient /= sum;
   return log_p;
+}
+
+// Index of each Gaussian by its first sample (a stable identity across merges).
+std::vector<int> index_by_first_sample(const Mixture& model) {
+  int last = 0;
+  for (const model::GaussianRecord& g : model.gaussians) last = std::max(last, g.first_sample);
+  std::vector<int> index(static_cast<size_t>(last) + 1, -1);
+  for (size_t k = 0; k < model.gaussians.size(); ++k)
+    index[static_cast<size_t>(model.gaussians[k].first_sample)] = static_cast<int>(k);
+  return index;
+}
+
+// -1: no Gaussian starts at that sample (it was merged into the one before it).
+int index_of_id(const std::vector<int>& index, int id) {
+  return id >= 0 && static_cast<size_t>(id) < index.size() ? index[static_cast<size_t>(id)] : -1;
+}
+
+// The nearest Gaussian at point p after a merge, from the one before it (`unchanged`, not merged)
+// and the merged one: the other densities did not change and were lower (or equal at a higher
+// index), so nearest_gaussian() over all of them gives the same (ties: the lowest index).
+int nearer(const std::vector<const Eigen::VectorXd*>& columns, Eigen::Index p, int unchanged,
+           int merged) {
+  const double a = (*columns[static_cast<size_t>(unchanged)])[p];
+  const double b = (*columns[static_cast<size_t>(merged)])[p];
+  return b > a || (b == a && merged < unchanged) ? merged : unchanged;
 }
 
 }  // namespace
@@ -130,65 +157,82 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   const auto columns = table_.columns(model.gaussians, model.packed);
   const double tiny = 1e-12 * diag_;
   const bool incremental = previous != nullptr && scope != nullptr;
-  // delta = alpha x min p over the training points: D's core starts at b_core x min p.
-  model::PackedView core_view = view;
-  core_view.log_delta_k += std::log(params_.b_core.value_or(params_.alpha) / params_.alpha);
   if (out) {
     out->nearest_id.assign(static_cast<size_t>(table_.size()), -1);
     out->zone.assign(static_cast<size_t>(table_.size()), 0);
     out->failed.assign(static_cast<size_t>(table_.size()), 0);
   }
   long kept_failures = incremental ? previous->failed_count : 0;  // of points not re-evaluated
-  for (Eigen::Index p = 0; p < table_.size(); ++p) {
-    const size_t at = static_cast<size_t>(p);
-    gather(columns, p, log_n.data());
-    const int nearest = nearest_gaussian(log_n.data(), num_k);
-    const int id = model.gaussians[static_cast<size_t>(nearest)].first_sample;
-    const bool inside = in_domain(view, log_n.data(), nearest);
-    const bool core = inside && in_domain(core_view, log_n.data(), nearest);
-    const unsigned char zone = core ? 2 : inside ? 1 : 0;
-    if (out) {
-      out->nearest_id[at] = id;
-      out->zone[at] = zone;
-    }
-    if (incremental) {
-      if (id == previous->nearest_id[at] && !scope->contains(nearest) &&
-          zone == previous->zone[at]) {
-        if (out) out->failed[at] = previous->failed[at];
-        continue;  // same nearest Gaussian, same pair, same zone of D: the verdict stands
+  const std::vector<int> index_of = incremental ? index_by_first_sample(model) : std::vector<int>{};
+  const bool stopped = model::with_static_dim(view, [&](const auto& v) {
+    // delta = alpha x min p over the training points: D's core starts at b_core x min p.
+    auto core_view = v;
+    core_view.log_delta_k += std::log(params_.b_core.value_or(params_.alpha) / params_.alpha);
+    for (Eigen::Index p = 0; p < table_.size(); ++p) {
+      const size_t at = static_cast<size_t>(p);
+      bool gathered = false;
+      const auto all_densities = [&] {
+        if (!gathered) gather(columns, p, log_n.data());
+        gathered = true;
+        return log_n.data();
+      };
+      const int before = incremental ? index_of_id(index_of, previous->nearest_id[at]) : -1;
+      const int nearest = before >= 0 && before != scope->merged
+                              ? nearer(columns, p, before, scope->merged)
+                              : nearest_gaussian(all_densities(), num_k);
+      const int id = model.gaussians[static_cast<size_t>(nearest)].first_sample;
+      const double log_max = (*columns[static_cast<size_t>(nearest)])[p];
+      const auto domain = [&](const auto& of) {
+        const int decided = domain_by_max(of, log_max);
+        return decided >= 0 ? decided == 1 : in_domain(of, all_densities(), nearest);
+      };
+      const bool inside = domain(v);
+      const bool core = inside && domain(core_view);
+      const unsigned char zone = core ? 2 : inside ? 1 : 0;
+      if (out) {
+        out->nearest_id[at] = id;
+        out->zone[at] = zone;
       }
-      kept_failures -= previous->failed[at];
-    }
-    if (!inside) continue;
-    // DEVIATION (docs/interpretation.md): in D's rim, beyond every training point, the
-    // trajectories are governed by the edge of D ((d1), (d2), the convergence check), not (b).
-    if (!core) {
-      ++result.b_rim_points;
-      continue;
-    }
-    const Vec x = table_.points().col(p);
-    const auto ev = evaluate_with_log_densities(view, x.data(), log_n.data());
-    const Vec& f = ev.velocity;
-    if (subregion_of(ev).lower == 0 && x.norm() <= tiny) continue;
-    const long failed_before = result.b.failed;
-    // kSmooth: f in Eq. 10's subregion at x, or else every subregion taking part in the blend.
-    Subregion worst;
-    const auto b = model::field_condition_b(view, x.data(), log_n.data(), ev, kTolerance, &worst);
-    const double relative = tally(result.b, b.value, b.scale);
-    if (result.b.failed > failed_before) {
-      if (out) out->failed[at] = 1;
-      result.b_worst = std::min(result.b_worst, relative);
-      if (result.first_failure.empty()) {
-        std::ostringstream os;
-        os << "(b): in Omega^" << worst.lower + 1 << " at xi = (" << x.transpose() << "), f = ("
-           << f.transpose() << ")";
-        result.first_failure = os.str();
+      if (incremental) {
+        if (id == previous->nearest_id[at] && !scope->contains(nearest) &&
+            zone == previous->zone[at]) {
+          if (out) out->failed[at] = previous->failed[at];
+          continue;  // same nearest Gaussian, same pair, same zone of D: the verdict stands
+        }
+        kept_failures -= previous->failed[at];
       }
-      if (stop_at_failure && result.b.failed + kept_failures > b_budget) {
-        result.b.failed += kept_failures;
-        return result;
+      if (!inside) continue;
+      // DEVIATION (docs/interpretation.md): in D's rim, beyond every training point, the
+      // trajectories are governed by the edge of D ((d1), (d2), the convergence check), not (b).
+      if (!core) {
+        ++result.b_rim_points;
+        continue;
+      }
+      const Vec x = table_.points().col(p);
+      const auto ev = evaluate_with_log_densities(v, x.data(), all_densities());
+      if (subregion_of(ev).lower == 0 && x.norm() <= tiny) continue;
+      const long failed_before = result.b.failed;
+      // kSmooth: f in Eq. 10's subregion at x, or else every subregion taking part in the blend.
+      Subregion worst;
+      const auto b = model::field_condition_b(v, x.data(), all_densities(), ev, kTolerance, &worst);
+      const double relative = tally(result.b, b.value, b.scale);
+      if (result.b.failed > failed_before) {
+        if (out) out->failed[at] = 1;
+        result.b_worst = std::min(result.b_worst, relative);
+        if (result.first_failure.empty()) {
+          std::ostringstream os;
+          os << "(b): in Omega^" << worst.lower + 1 << " at xi = (" << x.transpose() << "), f = ("
+             << ev.velocity.transpose() << ")";
+          result.first_failure = os.str();
+        }
+        if (stop_at_failure && result.b.failed + kept_failures > b_budget) return true;
       }
     }
+    return false;
+  });
+  if (stopped) {
+    result.b.failed += kept_failures;
+    return result;
   }
   result.b.failed += kept_failures;
   if (out) out->failed_count = result.b.failed;
@@ -424,31 +468,31 @@ void StabilityChecker::check_edge_or_band(const Mixture& model, EdgeVerdicts& ed
 
 void StabilityChecker::check_band(const Mixture& model, const EdgeVerdicts& band,
                                   StabilityResult& result, BandVerdicts* stalled) const {
-  const model::PackedView view = model.view();
-  const int d = view.dim;
   std::vector<double> log_n(static_cast<size_t>(model.size()));
   std::vector<double> weights(static_cast<size_t>(model.size()));
-  Vec gradient(d);
+  Vec gradient(model.packed.dim);
   result.edge_points = 0;
   result.g_local = ConditionCount{};
-  for (Eigen::Index p = 0; p < band.points.cols(); ++p) {
-    const Vec x = band.points.col(p);
-    const auto ev = evaluate_centred(view, x.data());
-    if (!(ev.domain_weight > 0.0 && ev.domain_weight < 1.0)) continue;  // not in the band
-    ++result.edge_points;
-    log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient);
-    const Vec& f = ev.velocity;
-    // (g): along the chain as (b) in its subregion, towards the target (xi . f < 0) or into D
-    // (grad log p . f > 0); any of them will do.
-    const auto along = model::condition_b(view, subregion_of(ev), x.data(), f.data());
-    const double towards = -x.dot(f) / (x.norm() * f.norm());
-    const double inwards = gradient.dot(f) / (gradient.norm() * f.norm());
-    const double chain = along.scale > 0.0 ? along.value / along.scale : -1.0;
-    const double progress = f.norm() > 0.0 ? std::max({chain, towards, inwards}) : -1.0;
-    const long failed_before = result.g_local.failed;
-    tally(result.g_local, progress, 1.0);
-    if (result.g_local.failed > failed_before && stalled) stalled->stalled.push_back(x);
-  }
+  model::with_static_dim(model.view(), [&](const auto& view) {
+    for (Eigen::Index p = 0; p < band.points.cols(); ++p) {
+      const Vec x = band.points.col(p);
+      const auto ev = evaluate_centred(view, x.data());
+      if (!(ev.domain_weight > 0.0 && ev.domain_weight < 1.0)) continue;  // not in the band
+      ++result.edge_points;
+      log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient);
+      const auto& f = ev.velocity;
+      // (g): along the chain as (b) in its subregion, towards the target (xi . f < 0) or into D
+      // (grad log p . f > 0); any of them will do.
+      const auto along = model::condition_b(view, subregion_of(ev), x.data(), f.data());
+      const double towards = -x.dot(f) / (x.norm() * f.norm());
+      const double inwards = gradient.dot(f) / (gradient.norm() * f.norm());
+      const double chain = along.scale > 0.0 ? along.value / along.scale : -1.0;
+      const double progress = f.norm() > 0.0 ? std::max({chain, towards, inwards}) : -1.0;
+      const long failed_before = result.g_local.failed;
+      tally(result.g_local, progress, 1.0);
+      if (result.g_local.failed > failed_before && stalled) stalled->stalled.push_back(x);
+    }
+  });
 }
 
 }  // namespace bmds::trainer

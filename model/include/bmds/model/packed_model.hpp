@@ -17,6 +17,17 @@ inline constexpr int kPackedMaxK = 2048;
 using PackedView = ModelView<double, Eigen::Dynamic, kPackedMaxK>;
 /// A state of at most kMaxDim entries that never touches the heap (hot loops of the checks).
 using PackedState = StateVector<double, Eigen::Dynamic>;
+/// The packed view of a 2-D model at that compile-time dimension.
+using PlanarView = ModelView<double, 2, kPackedMaxK>;
+
+/// fn(view) with the view at a compile-time dimension in 2-D (the handwriting shapes, where
+/// training spends its time), else fn(view) itself: the evaluator's loops run in a fixed order,
+/// so both give the same bits; the fixed one is unrolled.
+template <typename Fn>
+decltype(auto) with_static_dim(const PackedView& view, Fn&& fn) {
+  if (view.dim == 2) return fn(view_as<PlanarView>(view));
+  return fn(view);
+}
 
 struct PackedModel {
   int dim = 0;

@@ -146,18 +146,31 @@ inline constexpr Scalar kNegligibleLogTerm = sizeof(Scalar) == 4 ? Scalar(-20) :
 
 /// Whether x is in D = {p >= delta} (Eq. 4 and 10), given every log N_k(x):
 /// sum_k exp(l_k - l_max) >= exp(log_delta_k - l_max). The sum lies in [1, K], so most states
-/// are decided without it; negligible terms are skipped and the partial sums only grow, so it
-/// stops as soon as it passes. Real-time safe.
+/// are decided without it (domain_by_max()); negligible terms are skipped and the partial sums
+/// only grow, so it stops as soon as it passes. Real-time safe.
+template <typename View>
+inline bool in_domain(const View& model, const typename View::Scalar* log_n, int nearest) noexcept;
+
+/// in_domain() when the largest log N_k alone decides it: 1 in D, 0 outside, -1 when the sum
+/// decides. Real-time safe.
+template <typename View>
+inline int domain_by_max(const View& model, typename View::Scalar log_max) noexcept {
+  using Scalar = typename View::Scalar;
+  if (!(log_max > -std::numeric_limits<Scalar>::infinity())) return 0;  // all underflowed
+  const Scalar excess = model.log_delta_k - log_max;
+  if (excess <= Scalar(0)) return 1;
+  // The sum is at most K (up to rounding) < exp(excess): decided without its K exps.
+  if (excess > detail::log_count_bound<Scalar>(model.num_gaussians)) return 0;
+  return -1;
+}
+
 template <typename View>
 inline bool in_domain(const View& model, const typename View::Scalar* log_n, int nearest) noexcept {
   using Scalar = typename View::Scalar;
   const Scalar log_max = log_n[nearest];
-  if (!(log_max > -std::numeric_limits<Scalar>::infinity())) return false;  // all underflowed
-  const Scalar excess = model.log_delta_k - log_max;
-  if (excess <= Scalar(0)) return true;
-  // The sum is at most K (up to rounding) < exp(excess): decided without its K exps.
-  if (excess > detail::log_count_bound<Scalar>(model.num_gaussians)) return false;
-  const Scalar needed = portable_exp(excess);
+  const int decided = domain_by_max(model, log_max);
+  if (decided >= 0) return decided == 1;
+  const Scalar needed = portable_exp(model.log_delta_k - log_max);
   Scalar sum = 0;
   for (int k = 0; k < model.num_gaussians; ++k) {
     const Scalar gap = log_n[k] - log_max;

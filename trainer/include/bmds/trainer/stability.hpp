@@ -69,6 +69,7 @@ struct BandVerdicts {
 /// subregions it changes").
 struct MergeScope {
   std::vector<int> gaussians;
+  int merged = -1;  ///< the merged Gaussian (0-based); every other one is unchanged
   bool contains(int k) const { return std::binary_search(gaussians.begin(), gaussians.end(), k); }
 };
 
