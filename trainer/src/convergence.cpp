@@ -24,16 +24,10 @@ double stable_step(const Mixture& model, double cap_s) {
   return dt;
 }
 
-double resolving_step(const Mixture& model, double demo_dt_s) {
-  double fastest = 0.0;
-  for (const model::GaussianRecord& g : model.gaussians) fastest = std::max(fastest, g.A.norm());
-  return fastest > 0.0 ? std::max(demo_dt_s, 0.1 / fastest) : demo_dt_s;
-}
-
 IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
                                          const TrainParameters& params) {
   IntegrationSettings s;
-  s.dt_s = stable_step(model, resolving_step(model, demos.mean_dt));
+  s.dt_s = stable_step(model, demos.mean_dt);
   s.max_time_s = 20.0 * demos.max_duration;
   s.radius = params.converge_radius * demos.diag;
   return s;

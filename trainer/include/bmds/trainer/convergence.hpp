@@ -34,13 +34,9 @@ struct IntegrationSettings {
 /// dt < 2 |Re lambda| / |lambda|^2; half of that is taken), capped at `cap_s`.
 double stable_step(const Mixture& model, double cap_s);
 
-/// The step that resolves the model's dynamics: 0.1 / max_k |A^k| (Frobenius), at which no
-/// linear piece A^k xi + B^k moves the state by more than a tenth of its distance to the piece's
-/// equilibrium (the verifier's default step), but no finer than the demos' sample period.
-double resolving_step(const Mixture& model, double demo_dt_s);
-
-/// The settings of the checks: stable_step(resolving_step), at most 20 x the longest demo's
-/// duration, success within converge_radius x L of the target.
+/// The settings of the checks: stable_step capped at the demos' sample period (a coarser step
+/// misses trajectories that do not converge: measured on BendedLine), at most 20 x the longest
+/// demo's duration, success within converge_radius x L of the target.
 IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
                                          const TrainParameters& params);
 
