@@ -52,6 +52,7 @@ bmds_add_test(test_train_certificate SOURCES test_train_certificate.cpp LIBS bmd
 bmds_add_test(test_band_selection SOURCES test_band_selection.cpp LIBS bmds::trainer)
 bmds_add_test(test_added_plane_points SOURCES test_added_plane_points.cpp LIBS bmds::trainer)
 bmds_add_test(test_simulate SOURCES test_simulate.cpp LIBS bmds::trainer)
+bmds_add_test(test_merge_checks SOURCES test_merge_checks.cpp LIBS bmds::trainer)
 bmds_add_test(test_train_lyapunov SOURCES test_train_lyapunov.cpp LIBS bmds::trainer)
 bmds_add_test(test_train_lasa SOURCES test_train_lasa.cpp LIBS bmds::trainer bmds::evaluation LABELS lasa)
 target_include_directories(test_train_lasa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
