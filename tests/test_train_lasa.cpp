@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 
+#include "bmds/evaluation/bm_model.hpp"
+#include "bmds/evaluation/verifier.hpp"
 #include "bmds/trainer/load_demonstrations.hpp"
 #include "bmds/trainer/train.hpp"
 #include "support/lasa.hpp"
@@ -203,4 +205,28 @@ TEST_CASE("LASA BendedLine demos 1-4, smooth field: a band that holds a limit cy
   control.field.band_width = refused;
   const auto cycling = bmds::test::rollouts(control, starts, radius, 0.005, 120.0);
   CHECK(cycling.converged < cycling.starts);
+}
+
+TEST_CASE("LASA NShape demos 1-4: every start reaches the target within the verifier's time",
+          "[lasa]") {
+  // The model trained with 20 demo durations to arrive has a near-equilibrium near the demos'
+  // start: a trajectory crawls past it in 100 s and the trainer counted it as converging, where
+  // bmds verify (60 s) finds a spurious attractor.
+  Demonstrations demos;
+  if (!load_shape("NShape", demos)) return;
+  const Demonstrations first4(demos.begin(), demos.begin() + 4);
+  const auto verified = [](const bmds::model::ModelFile& model) {
+    bmds::evaluation::VerifyOptions o;
+    o.box = bmds::evaluation::enlarge(bmds::evaluation::model_box(model), 0.5);
+    o.target = model.target;
+    o.dt_s = bmds::evaluation::default_verify_dt(model);
+    o.time_limit_s = 60.0;  // bmds verify's
+    return bmds::evaluation::verify(bmds::evaluation::BmModel(model), o);
+  };
+  const bmds::evaluation::VerifyReport shipped = verified(train(first4, TrainParameters{}).model);
+  INFO(shipped.converged() << " of " << shipped.total() << " starts converge");
+  CHECK(shipped.passed());
+  TrainParameters patient;  // the control
+  patient.convergence_time = 20.0;
+  CHECK_FALSE(verified(train(first4, patient).model).passed());
 }

@@ -28,7 +28,7 @@ IntegrationSettings integration_settings(const Mixture& model, const Preprocesse
                                          const TrainParameters& params) {
   IntegrationSettings s;
   s.dt_s = stable_step(model, demos.mean_dt);
-  s.max_time_s = 20.0 * demos.max_duration;
+  s.max_time_s = params.convergence_time * demos.max_duration;
   s.radius = params.converge_radius * demos.diag;
   return s;
 }

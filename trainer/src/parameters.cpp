@@ -63,6 +63,7 @@ void check_parameters(const TrainParameters& p) {
   whole("--validation-points", p.validation_points, 100, 200000);
   whole("--validation-rounds", p.validation_rounds, 0, 10);
   real("converge_radius", p.converge_radius, 0.0, 1.0, true);
+  real("convergence_time", p.convergence_time, 1.0, 1000.0);
   whole("convergence_grid", p.convergence_grid, 2, 256);
   whole("convergence_random", p.convergence_random, 1, 100000);
   whole("d1_starts", p.d1_starts, 0, 100000);

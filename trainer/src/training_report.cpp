@@ -130,6 +130,7 @@ json parameters_json(const TrainingReport& r) {
           {"validation_points", p.validation_points},
           {"validation_rounds", p.validation_rounds},
           {"converge_radius", p.converge_radius},
+          {"convergence_time", p.convergence_time},
           {"b_core", p.b_core.value_or(p.alpha)},
           {"retry_changed", p.context_keys.value_or(false)},
           {"repair", p.repair},

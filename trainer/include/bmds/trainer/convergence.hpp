@@ -35,8 +35,8 @@ struct IntegrationSettings {
 double stable_step(const Mixture& model, double cap_s);
 
 /// The settings of the checks: stable_step capped at the demos' sample period (a coarser step
-/// misses trajectories that do not converge: measured on BendedLine), at most 20 x the longest
-/// demo's duration, success within converge_radius x L of the target.
+/// misses trajectories that do not converge: measured on BendedLine), at most convergence_time x
+/// the longest demo's duration, success within converge_radius x L of the target.
 IntegrationSettings integration_settings(const Mixture& model, const PreprocessedDemos& demos,
                                          const TrainParameters& params);
 

@@ -44,6 +44,9 @@ struct TrainParameters {
   /// Default: 1 in d <= 2 (the mesh), alpha in d > 2 (docs/interpretation.md says why).
   std::optional<double> b_core;
   double converge_radius = 0.01;  ///< x L: the ball trajectories must reach
+  /// x the longest demo's duration: the time they have to reach it. Longer, a start that crawls
+  /// past a near-equilibrium counts as converging (the verifier, 60 s, finds an attractor there).
+  double convergence_time = 10.0;
   int convergence_grid = 16;      ///< per side, over the demo box x 1.5 (2-D)
   int convergence_random = 200;   ///< random starts in the enlarged box (d > 2)
   int d1_starts = 200;            ///< (d1): trajectories from sampled points of D
