@@ -24,7 +24,7 @@ TEST_CASE("simulate gives the same result on 1, 2 or 5 threads, with failures, s
   REQUIRE(starts.size() > 100);
   IntegrationSettings settings =
       integration_settings(example.initial.model, example.pre, example.params);
-  settings.max_time_s *= 0.05;  // short enough that the starts far out do not arrive
+  settings.max_time_s = example.pre.max_duration;  // the starts far out do not arrive in it
   for (const bool stop : {false, true}) {
     INFO("stop_at_failure " << stop);
     settings.threads = 1;

@@ -47,9 +47,9 @@ struct TrainParameters {
   /// x the longest demo's duration: the time they have to reach it. Longer, a start that crawls
   /// past a near-equilibrium counts as converging (the verifier, 60 s, finds an attractor there).
   double convergence_time = 10.0;
-  int convergence_grid = 16;      ///< per side, over the demo box x 1.5 (2-D)
-  int convergence_random = 200;   ///< random starts in the enlarged box (d > 2)
-  int d1_starts = 200;            ///< (d1): trajectories from sampled points of D
+  int convergence_grid = 16;     ///< per side, over the demo box x 1.5 (2-D)
+  int convergence_random = 200;  ///< random starts in the enlarged box (d > 2)
+  int d1_starts = 200;           ///< (d1): trajectories from sampled points of D
   // Repair of an initial model that fails a condition (EXTENSION, docs/interpretation.md).
   bool repair = true;          ///< off: such a model is refused, as in the paper
   int repair_rounds = 8;       ///< rounds of raising the regularization of the Gaussians involved
