@@ -176,7 +176,8 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
         gathered = true;
         return log_n.data();
       };
-      const int before = incremental ? index_of_id(index_of, previous->nearest_id[at]) : -1;
+      const int before =
+          incremental && scope->merged >= 0 ? index_of_id(index_of, previous->nearest_id[at]) : -1;
       const int nearest = before >= 0 && before != scope->merged
                               ? nearer(columns, p, before, scope->merged)
                               : nearest_gaussian(all_densities(), num_k);

@@ -22,9 +22,8 @@ struct TrainingChecks {
   MeshVerdicts initial_mesh;    ///< the initial model's (b) verdicts on `check`
   StabilityChecker acceptance;  ///< a restart's model must pass it
   long acceptance_budget = 0;   ///< the initial model's (b) failures on `acceptance`
-  std::vector<Eigen::VectorXd> starts;  ///< of the convergence check (target-centred)
-  std::vector<Eigen::VectorXd>
-      failed_starts;  ///< of `starts`, failed for a model: merges check them
+  std::vector<Eigen::VectorXd> starts;         ///< of the convergence check (target-centred)
+  std::vector<Eigen::VectorXd> failed_starts;  ///< of `starts`, failed once: merges check them
 
   /// Grows `check` by `points` and redoes the initial model's verdicts on it.
   void add_check_points(const Eigen::MatrixXd& points, const Mixture& initial);
