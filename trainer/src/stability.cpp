@@ -429,6 +429,9 @@ EdgeVerdicts StabilityChecker::band_points(const Mixture& model, int count) cons
   const double w = model.packed.field.band_width;
   const double log_delta = model.packed.log_delta_k - std::log(static_cast<double>(num_k));
   Random rng(set_.seed ^ 0xb4d5ULL);
+  std::vector<Eigen::MatrixXd> lower;
+  for (const model::GaussianRecord& g : model.gaussians)
+    lower.push_back(g.sigma.topLeftCorner(d, d).llt().matrixL());
   EdgeVerdicts band;
   band.points.resize(d, count);
   for (int n = 0; n < count; ++n) {
@@ -438,8 +441,8 @@ EdgeVerdicts StabilityChecker::band_points(const Mixture& model, int count) cons
     const double r2 = 2.0 * (view.log_norm[k] - std::log(static_cast<double>(num_k)) - level);
     Eigen::VectorXd u(d);
     for (int i = 0; i < d; ++i) u[i] = rng.normal();
-    const Eigen::MatrixXd lower = g.sigma.topLeftCorner(d, d).llt().matrixL();
-    band.points.col(n) = g.mu.head(d) + lower * (u.normalized() * std::sqrt(std::max(r2, 0.0)));
+    band.points.col(n) = g.mu.head(d) + lower[static_cast<size_t>(k)] *
+                                            (u.normalized() * std::sqrt(std::max(r2, 0.0)));
   }
   return band;
 }
