@@ -2,7 +2,8 @@
 // - a 2-D model evaluated at a static dimension gives the dynamic view's bits;
 // - a merge's check finds each point's nearest Gaussian from the one before the merge, and gives
 //   the verdicts of a check from scratch;
-// - a start whose trajectory failed before is checked at every merge.
+// - a start whose trajectory failed before is checked at every merge;
+// - the point loops give the same results on any number of threads.
 // Each has a control that makes the comparison fail.
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -104,4 +105,55 @@ TEST_CASE("a merge must converge from the starts whose trajectories failed befor
   // Far beyond where the capped speed reaches the target in the checks' time limit.
   failed_starts.push_back(Eigen::VectorXd::Constant(2, 1e6 * example.pre.diag));
   CHECK(step.try_merge(now, i, next, error) == Verdict::kConvergence);
+}
+
+TEST_CASE("the checks' point loops give the same results on 1, 2 or 5 threads") {
+  bmds::test::ExampleInitialModel example;
+  const Mixture& initial = example.initial.model;
+  StabilityChecker checker(
+      make_check_set(initial, example.pre, example.aligned, example.params, 5, 0, false),
+      example.params, example.pre.diag, example.pre.v_max);
+  // A model that fails (b) at many points: one Gaussian's dynamics reversed.
+  std::vector<bmds::model::GaussianRecord> gaussians = initial.gaussians;
+  gaussians[gaussians.size() / 2].A *= -1.0;
+  gaussians[gaussians.size() / 2].B *= -1.0;
+  DensityTable training(training_points(example.aligned));
+  const Mixture reversed =
+      assemble(gaussians, example.params.alpha, training, field_spec(example.params, example.pre));
+  const long failures = checker.check_core(reversed, {}, false).b.failed;
+  REQUIRE(failures > 10);
+  const EdgeVerdicts band = checker.band_points(reversed, 2000);
+  MeshVerdicts one_mesh;
+  StabilityResult one, one_band;
+  BandVerdicts one_stalled;
+  for (const int threads : {1, 2, 5}) {
+    INFO(threads << " threads");
+    checker.set_threads(threads);
+    MeshVerdicts mesh;
+    const StabilityResult r = checker.check_core(reversed, {}, false, 0, nullptr, nullptr, &mesh);
+    StabilityResult g;
+    BandVerdicts stalled;
+    checker.check_band(reversed, band, g, &stalled);
+    if (threads == 1) {
+      one = r;
+      one_mesh = mesh;
+      one_band = g;
+      one_stalled = stalled;
+      continue;
+    }
+    CHECK(r.b.checked == one.b.checked);
+    CHECK(r.b.failed == one.b.failed);
+    CHECK(r.b_rim_points == one.b_rim_points);
+    CHECK(r.b_worst == one.b_worst);
+    CHECK(r.first_failure == one.first_failure);
+    CHECK(mesh.failed == one_mesh.failed);
+    CHECK(mesh.zone == one_mesh.zone);
+    CHECK(g.edge_points == one_band.edge_points);
+    CHECK(g.g_local.failed == one_band.g_local.failed);
+    CHECK(stalled.stalled == one_stalled.stalled);
+    // Stopping at the budget: the same verdict on either side of it (the budget is the control).
+    CHECK_FALSE(checker.check_core(reversed, {}, true, failures - 1).core_passed(failures - 1));
+    const StabilityResult at = checker.check_core(reversed, {}, true, failures);
+    CHECK(at.b.failed == failures);
+  }
 }

@@ -3,13 +3,16 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
 #include "bmds/model/condition_b.hpp"
 #include "bmds/model/mixture_density.hpp"
 #include "bmds/runtime/evaluate.hpp"
+#include "bmds/trainer/parallel_parts.hpp"
 #include "bmds/trainer/random.hpp"
 
 namespace bmds::trainer {
@@ -98,6 +101,140 @@ int nearer(const std::vector<const Eigen::VectorXd*>& columns, Eigen::Index p, i
   return b > a || (b == a && merged < unchanged) ? merged : unchanged;
 }
 
+// One part's (b) pass over check points: its counts, and the running sum of its new failures
+// minus the earlier failures it re-evaluated (the total of a loop over every point is the
+// initial count plus these sums in part order).
+struct PartOfB {
+  ConditionCount b;
+  long rim = 0;
+  double worst = 0.0;
+  std::string first_failure;
+  long delta = 0;                                ///< the running sum at the part's end
+  long peak = std::numeric_limits<long>::min();  ///< its largest value at a new failure
+  bool over = false;                             ///< stopped: the count exceeds the budget
+};
+
+// The (b) pass of check_core over a range of check points. A merge's check (previous and scope
+// set) re-evaluates only the points the merge can affect.
+struct PointsPass {
+  const Mixture& model;
+  const DensityTable& table;
+  std::vector<const Eigen::VectorXd*> columns;
+  double tiny;
+  const MeshVerdicts* previous;
+  const MergeScope* scope;
+  MeshVerdicts* out;
+  std::vector<int> index_of;  ///< with previous: the model's Gaussians by first sample
+  long stop_above = 0;        ///< a count of (b) failures above this stops the pass
+  mutable std::atomic<bool> stop{false};
+
+  // `kept`: the failures before the range (known to the first part only; -1 otherwise). A part
+  // stops once the failures it proves exceed stop_above: its own new ones always count, and
+  // the total is at least them.
+  template <typename View>
+  void run(const View& v, const View& core_view, long begin, long end, long kept,
+           PartOfB& part) const {
+    std::vector<double> log_n(static_cast<size_t>(model.size()));
+    for (Eigen::Index p = begin; p < end && !stop; ++p) {
+      const long failed_before = part.b.failed;
+      check_point(v, core_view, p, log_n.data(), part);
+      if (part.b.failed == failed_before) continue;
+      const long proved = kept >= 0 ? kept + part.delta : part.b.failed;
+      if (proved > stop_above) {
+        part.over = true;
+        stop = true;
+      }
+    }
+  }
+
+  template <typename View>
+  void check_point(const View& v, const View& core_view, Eigen::Index p, double* log_n,
+                   PartOfB& part) const {
+    const size_t at = static_cast<size_t>(p);
+    const int num_k = model.size();
+    bool gathered = false;
+    const auto all_densities = [&] {
+      if (!gathered) gather(columns, p, log_n);
+      gathered = true;
+      return log_n;
+    };
+    const int before =
+        previous && scope->merged >= 0 ? index_of_id(index_of, previous->nearest_id[at]) : -1;
+    const int nearest = before >= 0 && before != scope->merged
+                            ? nearer(columns, p, before, scope->merged)
+                            : nearest_gaussian(all_densities(), num_k);
+    const int id = model.gaussians[static_cast<size_t>(nearest)].first_sample;
+    const double log_max = (*columns[static_cast<size_t>(nearest)])[p];
+    const auto domain = [&](const auto& of) {
+      const int decided = domain_by_max(of, log_max);
+      return decided >= 0 ? decided == 1 : in_domain(of, all_densities(), nearest);
+    };
+    const bool inside = domain(v);
+    const bool core = inside && domain(core_view);
+    const unsigned char zone = core ? 2 : inside ? 1 : 0;
+    if (out) {
+      out->nearest_id[at] = id;
+      out->zone[at] = zone;
+    }
+    if (previous) {
+      if (id == previous->nearest_id[at] && !scope->contains(nearest) &&
+          zone == previous->zone[at]) {
+        if (out) out->failed[at] = previous->failed[at];
+        return;  // same nearest Gaussian, same pair, same zone of D: the verdict stands
+      }
+      part.delta -= previous->failed[at];
+    }
+    if (!inside) return;
+    // DEVIATION (docs/interpretation.md): in D's rim, beyond every training point, the
+    // trajectories are governed by the edge of D ((d1), (d2), the convergence check), not (b).
+    if (!core) {
+      ++part.rim;
+      return;
+    }
+    const Vec x = table.points().col(p);
+    const auto ev = evaluate_with_log_densities(v, x.data(), all_densities());
+    if (subregion_of(ev).lower == 0 && x.norm() <= tiny) return;
+    const long failed_before = part.b.failed;
+    // kSmooth: f in Eq. 10's subregion at x, or else every subregion taking part in the blend.
+    Subregion worst;
+    const auto b = model::field_condition_b(v, x.data(), all_densities(), ev, kTolerance, &worst);
+    const double relative = tally(part.b, b.value, b.scale);
+    if (part.b.failed == failed_before) return;
+    ++part.delta;
+    part.peak = std::max(part.peak, part.delta);
+    if (out) out->failed[at] = 1;
+    part.worst = std::min(part.worst, relative);
+    if (part.first_failure.empty()) {
+      std::ostringstream os;
+      os << "(b): in Omega^" << worst.lower + 1 << " at xi = (" << x.transpose() << "), f = ("
+         << ev.velocity.transpose() << ")";
+      part.first_failure = os.str();
+    }
+  }
+};
+
+// The parts in order, as one loop over every point: the counts add up, the first failure is the
+// first part's that has one. Returns whether the failures exceed `stop_above` at some point of
+// the loop (then result.b.failed is a count above it, and the rest of the result is partial).
+bool combine(const std::vector<PartOfB>& parts, long kept, long stop_above,
+             StabilityResult& result) {
+  long running = kept;
+  bool over = false;
+  for (const PartOfB& part : parts) {
+    over = over || part.over ||
+           (part.peak != std::numeric_limits<long>::min() && running + part.peak > stop_above);
+    running += part.delta;
+    result.b.checked += part.b.checked;
+    result.b.failed += part.b.failed;
+    result.b.boundary += part.b.boundary;
+    result.b_rim_points += part.rim;
+    result.b_worst = std::min(result.b_worst, part.worst);
+    if (result.first_failure.empty()) result.first_failure = part.first_failure;
+  }
+  result.b.failed = over ? std::max(running, stop_above + 1) : running;
+  return over;
+}
+
 }  // namespace
 
 model::PackedState motion_direction(const Mixture& model, Subregion region,
@@ -122,8 +259,6 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
   StabilityResult result;
   const model::PackedView view = model.view();
   const int d = view.dim;
-  const int num_k = model.size();
-  std::vector<double> log_n(static_cast<size_t>(num_k));
 
   // (e) the symmetric part of A^1 is negative definite.
   const Eigen::MatrixXd& a1 = model.gaussians.front().A;
@@ -153,89 +288,33 @@ StabilityResult StabilityChecker::check_core(const Mixture& model, const std::ve
     }
   }
 
-  // (b) on the check points inside D.
-  const auto columns = table_.columns(model.gaussians, model.packed);
-  const double tiny = 1e-12 * diag_;
+  // (b) on the check points inside D, in parts on every core (combined as one loop would).
   const bool incremental = previous != nullptr && scope != nullptr;
+  PointsPass pass{model,
+                  table_,
+                  table_.columns(model.gaussians, model.packed),
+                  1e-12 * diag_,
+                  incremental ? previous : nullptr,
+                  scope,
+                  out,
+                  incremental ? index_by_first_sample(model) : std::vector<int>{}};
   if (out) {
     out->nearest_id.assign(static_cast<size_t>(table_.size()), -1);
     out->zone.assign(static_cast<size_t>(table_.size()), 0);
     out->failed.assign(static_cast<size_t>(table_.size()), 0);
   }
-  long kept_failures = incremental ? previous->failed_count : 0;  // of points not re-evaluated
-  const std::vector<int> index_of = incremental ? index_by_first_sample(model) : std::vector<int>{};
-  const bool stopped = model::with_static_dim(view, [&](const auto& v) {
+  const long kept = pass.previous ? previous->failed_count : 0;  // before any is re-evaluated
+  pass.stop_above = stop_at_failure ? b_budget : std::numeric_limits<long>::max();
+  std::vector<PartOfB> parts(static_cast<size_t>(parts_for(table_.size(), 2048, threads_)));
+  model::with_static_dim(view, [&](const auto& v) {
     // delta = alpha x min p over the training points: D's core starts at b_core x min p.
     auto core_view = v;
     core_view.log_delta_k += std::log(params_.b_core.value_or(params_.alpha) / params_.alpha);
-    for (Eigen::Index p = 0; p < table_.size(); ++p) {
-      const size_t at = static_cast<size_t>(p);
-      bool gathered = false;
-      const auto all_densities = [&] {
-        if (!gathered) gather(columns, p, log_n.data());
-        gathered = true;
-        return log_n.data();
-      };
-      const int before =
-          incremental && scope->merged >= 0 ? index_of_id(index_of, previous->nearest_id[at]) : -1;
-      const int nearest = before >= 0 && before != scope->merged
-                              ? nearer(columns, p, before, scope->merged)
-                              : nearest_gaussian(all_densities(), num_k);
-      const int id = model.gaussians[static_cast<size_t>(nearest)].first_sample;
-      const double log_max = (*columns[static_cast<size_t>(nearest)])[p];
-      const auto domain = [&](const auto& of) {
-        const int decided = domain_by_max(of, log_max);
-        return decided >= 0 ? decided == 1 : in_domain(of, all_densities(), nearest);
-      };
-      const bool inside = domain(v);
-      const bool core = inside && domain(core_view);
-      const unsigned char zone = core ? 2 : inside ? 1 : 0;
-      if (out) {
-        out->nearest_id[at] = id;
-        out->zone[at] = zone;
-      }
-      if (incremental) {
-        if (id == previous->nearest_id[at] && !scope->contains(nearest) &&
-            zone == previous->zone[at]) {
-          if (out) out->failed[at] = previous->failed[at];
-          continue;  // same nearest Gaussian, same pair, same zone of D: the verdict stands
-        }
-        kept_failures -= previous->failed[at];
-      }
-      if (!inside) continue;
-      // DEVIATION (docs/interpretation.md): in D's rim, beyond every training point, the
-      // trajectories are governed by the edge of D ((d1), (d2), the convergence check), not (b).
-      if (!core) {
-        ++result.b_rim_points;
-        continue;
-      }
-      const Vec x = table_.points().col(p);
-      const auto ev = evaluate_with_log_densities(v, x.data(), all_densities());
-      if (subregion_of(ev).lower == 0 && x.norm() <= tiny) continue;
-      const long failed_before = result.b.failed;
-      // kSmooth: f in Eq. 10's subregion at x, or else every subregion taking part in the blend.
-      Subregion worst;
-      const auto b = model::field_condition_b(v, x.data(), all_densities(), ev, kTolerance, &worst);
-      const double relative = tally(result.b, b.value, b.scale);
-      if (result.b.failed > failed_before) {
-        if (out) out->failed[at] = 1;
-        result.b_worst = std::min(result.b_worst, relative);
-        if (result.first_failure.empty()) {
-          std::ostringstream os;
-          os << "(b): in Omega^" << worst.lower + 1 << " at xi = (" << x.transpose() << "), f = ("
-             << ev.velocity.transpose() << ")";
-          result.first_failure = os.str();
-        }
-        if (stop_at_failure && result.b.failed + kept_failures > b_budget) return true;
-      }
-    }
-    return false;
+    for_parts(table_.size(), static_cast<int>(parts.size()), [&](int i, long begin, long end) {
+      pass.run(v, core_view, begin, end, i == 0 ? kept : -1, parts[static_cast<size_t>(i)]);
+    });
   });
-  if (stopped) {
-    result.b.failed += kept_failures;
-    return result;
-  }
-  result.b.failed += kept_failures;
+  if (combine(parts, kept, pass.stop_above, result)) return result;  // (b) over the budget
   if (out) out->failed_count = result.b.failed;
 
   check_planes(model, planes, stop_at_failure, result);
@@ -472,31 +551,48 @@ void StabilityChecker::check_edge_or_band(const Mixture& model, EdgeVerdicts& ed
 
 void StabilityChecker::check_band(const Mixture& model, const EdgeVerdicts& band,
                                   StabilityResult& result, BandVerdicts* stalled) const {
-  std::vector<double> log_n(static_cast<size_t>(model.size()));
-  std::vector<double> weights(static_cast<size_t>(model.size()));
-  Vec gradient(model.packed.dim);
+  struct Part {
+    long edge_points = 0;
+    ConditionCount g;
+    std::vector<Eigen::VectorXd> stalled;
+  };
+  const long n = band.points.cols();
+  std::vector<Part> parts(static_cast<size_t>(parts_for(n, 256, threads_)));
+  model::with_static_dim(model.view(), [&](const auto& view) {
+    for_parts(n, static_cast<int>(parts.size()), [&](int part, long begin, long end) {
+      Part& out = parts[static_cast<size_t>(part)];
+      std::vector<double> log_n(static_cast<size_t>(model.size())), weights(log_n.size());
+      Vec gradient(model.packed.dim);
+      for (Eigen::Index p = begin; p < end; ++p) {
+        const Vec x = band.points.col(p);
+        const auto ev = evaluate_centred(view, x.data());
+        if (!(ev.domain_weight > 0.0 && ev.domain_weight < 1.0)) continue;  // not in the band
+        ++out.edge_points;
+        log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient);
+        const auto& f = ev.velocity;
+        // (g): along the chain as (b) in its subregion, towards the target (xi . f < 0) or into
+        // D (grad log p . f > 0); any of them will do.
+        const auto along = model::condition_b(view, subregion_of(ev), x.data(), f.data());
+        const double towards = -x.dot(f) / (x.norm() * f.norm());
+        const double inwards = gradient.dot(f) / (gradient.norm() * f.norm());
+        const double chain = along.scale > 0.0 ? along.value / along.scale : -1.0;
+        const double progress = f.norm() > 0.0 ? std::max({chain, towards, inwards}) : -1.0;
+        const long failed_before = out.g.failed;
+        tally(out.g, progress, 1.0);
+        if (out.g.failed > failed_before) out.stalled.push_back(x);
+      }
+    });
+  });
   result.edge_points = 0;
   result.g_local = ConditionCount{};
-  model::with_static_dim(model.view(), [&](const auto& view) {
-    for (Eigen::Index p = 0; p < band.points.cols(); ++p) {
-      const Vec x = band.points.col(p);
-      const auto ev = evaluate_centred(view, x.data());
-      if (!(ev.domain_weight > 0.0 && ev.domain_weight < 1.0)) continue;  // not in the band
-      ++result.edge_points;
-      log_p_and_gradient(view, x, log_n.data(), weights.data(), gradient);
-      const auto& f = ev.velocity;
-      // (g): along the chain as (b) in its subregion, towards the target (xi . f < 0) or into D
-      // (grad log p . f > 0); any of them will do.
-      const auto along = model::condition_b(view, subregion_of(ev), x.data(), f.data());
-      const double towards = -x.dot(f) / (x.norm() * f.norm());
-      const double inwards = gradient.dot(f) / (gradient.norm() * f.norm());
-      const double chain = along.scale > 0.0 ? along.value / along.scale : -1.0;
-      const double progress = f.norm() > 0.0 ? std::max({chain, towards, inwards}) : -1.0;
-      const long failed_before = result.g_local.failed;
-      tally(result.g_local, progress, 1.0);
-      if (result.g_local.failed > failed_before && stalled) stalled->stalled.push_back(x);
-    }
-  });
+  for (const Part& part : parts) {  // in order: as one loop over the points
+    result.edge_points += part.edge_points;
+    result.g_local.checked += part.g.checked;
+    result.g_local.failed += part.g.failed;
+    result.g_local.boundary += part.g.boundary;
+    if (stalled)
+      stalled->stalled.insert(stalled->stalled.end(), part.stalled.begin(), part.stalled.end());
+  }
 }
 
 }  // namespace bmds::trainer

@@ -79,6 +79,10 @@ class StabilityChecker {
 
   const CheckSet& check_set() const { return set_; }
 
+  /// Threads the point loops of check_core() and check_band() run on (0: one per core); the
+  /// results do not depend on it.
+  void set_threads(int threads) { threads_ = threads; }
+
   /// Adds check points (d x n, target-centred): where a denser set found a (b) violation that
   /// this set missed, so later merges are checked there too. Verdicts computed before are stale.
   void add_points(const Eigen::MatrixXd& points);
@@ -141,6 +145,7 @@ class StabilityChecker {
   const TrainParameters& params_;
   double diag_;
   double v_max_;
+  int threads_ = 0;
 };
 
 /// The direction "along the motion" in subregion `region` (0-based) at x: towards the target
