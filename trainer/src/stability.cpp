@@ -225,12 +225,12 @@ bool combine(const std::vector<PartOfB>& parts, long kept, long stop_above,
            (part.peak != std::numeric_limits<long>::min() && running + part.peak > stop_above);
     running += part.delta;
     result.b.checked += part.b.checked;
-    result.b.failed += part.b.failed;
     result.b.boundary += part.b.boundary;
     result.b_rim_points += part.rim;
     result.b_worst = std::min(result.b_worst, part.worst);
     if (result.first_failure.empty()) result.first_failure = part.first_failure;
   }
+  // The total: the failures before the pass, less those it re-evaluated, plus its new ones.
   result.b.failed = over ? std::max(running, stop_above + 1) : running;
   return over;
 }
