@@ -21,6 +21,13 @@ bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+// A check set drawn from the example's initial model.
+StabilityChecker example_checker(const bmds::test::ExampleInitialModel& example) {
+  return StabilityChecker(make_check_set(example.initial.model, example.pre, example.aligned,
+                                         example.params, 5, 0, false),
+                          example.params, example.pre.diag, example.pre.v_max);
+}
+
 // Whether the static and the dynamic view give the same bits at `count` random states.
 bool static_view_agrees(const bmds::model::PackedView& dynamic,
                         const bmds::model::PackedView& reference, int count) {
@@ -57,9 +64,7 @@ TEST_CASE("a 2-D model at a static dimension evaluates to the dynamic view's bit
 TEST_CASE("a merge's check finds the nearest Gaussians and verdicts of a check from scratch") {
   bmds::test::ExampleInitialModel example;
   const Mixture& now = example.initial.model;
-  StabilityChecker checker(
-      make_check_set(now, example.pre, example.aligned, example.params, 5, 0, false),
-      example.params, example.pre.diag, example.pre.v_max);
+  StabilityChecker checker = example_checker(example);
   MeshVerdicts before;
   checker.check_core(now, {}, false, 0, nullptr, nullptr, &before);
   int differing_control = 0;
@@ -90,9 +95,7 @@ TEST_CASE("a merge's check finds the nearest Gaussians and verdicts of a check f
 TEST_CASE("a merge must converge from the starts whose trajectories failed before") {
   bmds::test::ExampleInitialModel example;
   const Mixture& initial = example.initial.model;
-  StabilityChecker checker(
-      make_check_set(initial, example.pre, example.aligned, example.params, 5, 0, false),
-      example.params, example.pre.diag, example.pre.v_max);
+  StabilityChecker checker = example_checker(example);
   MergeState now{initial, {}, example.initial.edge, {}};
   checker.check_core(initial, {}, false, 0, nullptr, nullptr, &now.mesh);
   std::vector<Eigen::VectorXd> failed_starts;
@@ -110,9 +113,7 @@ TEST_CASE("a merge must converge from the starts whose trajectories failed befor
 TEST_CASE("the checks' point loops give the same results on 1, 2 or 5 threads") {
   bmds::test::ExampleInitialModel example;
   const Mixture& initial = example.initial.model;
-  StabilityChecker checker(
-      make_check_set(initial, example.pre, example.aligned, example.params, 5, 0, false),
-      example.params, example.pre.diag, example.pre.v_max);
+  StabilityChecker checker = example_checker(example);
   // A model that fails (b) at many points: one Gaussian's dynamics reversed.
   std::vector<bmds::model::GaussianRecord> gaussians = initial.gaussians;
   gaussians[gaussians.size() / 2].A *= -1.0;
